@@ -1,0 +1,457 @@
+//! Euler angles in the 24 `SciPy` conventions, and gimbal lock.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt;
+
+use glam::{DQuat, DVec3};
+
+use crate::rotation::elementary_quat;
+use crate::{Rotation, RotationError};
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// The x axis, `(1, 0, 0)`.
+    X,
+    /// The y axis, `(0, 1, 0)`.
+    Y,
+    /// The z axis, `(0, 0, 1)`.
+    Z,
+}
+
+impl Axis {
+    /// The three axes in order x, y, z.
+    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+
+    /// The unit vector along the axis.
+    #[must_use]
+    pub fn unit(self) -> DVec3 {
+        match self {
+            Axis::X => DVec3::X,
+            Axis::Y => DVec3::Y,
+            Axis::Z => DVec3::Z,
+        }
+    }
+
+    /// `'x'`, `'y'` or `'z'`.
+    #[must_use]
+    pub fn letter(self) -> char {
+        match self {
+            Axis::X => 'x',
+            Axis::Y => 'y',
+            Axis::Z => 'z',
+        }
+    }
+
+    /// 0, 1 or 2.
+    #[must_use]
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+
+    fn from_letter(c: char) -> Option<Axis> {
+        match c.to_ascii_lowercase() {
+            'x' => Some(Axis::X),
+            'y' => Some(Axis::Y),
+            'z' => Some(Axis::Z),
+            _ => None,
+        }
+    }
+}
+
+/// An Euler-angle convention, named as in `SciPy`'s `Rotation.from_euler`.
+///
+/// Three letters; lowercase (`intrinsic == false`) means *extrinsic*: the
+/// rotations are about the fixed world axes, applied in the written order,
+/// so `"xyz"` with angles `[α, β, γ]` is `R = Rz(γ)·Ry(β)·Rx(α)` (the notes'
+/// x-y-z rotation). Uppercase means *intrinsic*: about the moving body axes,
+/// so `"XYZ"` is `R = Rx(α)·Ry(β)·Rz(γ)`. Angle `i` always belongs to letter
+/// `i`: α to the first letter, β to the second, γ to the third.
+///
+/// [`Rotation::to_euler`] returns the first and third angles in `(−π, π]`
+/// and the middle one in `[−π/2, π/2]` (Tait-Bryan, three different axes) or
+/// `[0, π]` (proper Euler, first axis = third axis).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct EulerConvention {
+    /// The three axes, in the order of the name.
+    pub axes: [Axis; 3],
+    /// Uppercase name: about the body axes. Lowercase: about the world axes.
+    pub intrinsic: bool,
+}
+
+const fn conv(a: Axis, b: Axis, c: Axis, intrinsic: bool) -> EulerConvention {
+    EulerConvention {
+        axes: [a, b, c],
+        intrinsic,
+    }
+}
+
+const fn twelve(intrinsic: bool) -> [EulerConvention; 12] {
+    use Axis::{X, Y, Z};
+    [
+        conv(X, Y, Z, intrinsic),
+        conv(X, Z, Y, intrinsic),
+        conv(Y, X, Z, intrinsic),
+        conv(Y, Z, X, intrinsic),
+        conv(Z, X, Y, intrinsic),
+        conv(Z, Y, X, intrinsic),
+        conv(X, Y, X, intrinsic),
+        conv(X, Z, X, intrinsic),
+        conv(Y, X, Y, intrinsic),
+        conv(Y, Z, Y, intrinsic),
+        conv(Z, X, Z, intrinsic),
+        conv(Z, Y, Z, intrinsic),
+    ]
+}
+
+const fn all_conventions() -> [EulerConvention; 24] {
+    let ext = twelve(false);
+    let int = twelve(true);
+    let mut out = [ext[0]; 24];
+    let mut i = 0;
+    while i < 12 {
+        out[i] = ext[i];
+        out[i + 12] = int[i];
+        i += 1;
+    }
+    out
+}
+
+const GREEK: [char; 3] = ['α', 'β', 'γ'];
+
+impl EulerConvention {
+    /// The notes' x-y-z rotation: extrinsic `"xyz"`, `R = Z(γ)·Y(β)·X(α)`.
+    pub const NOTES_XYZ: EulerConvention = conv(Axis::X, Axis::Y, Axis::Z, false);
+
+    /// All 24 conventions: the 12 extrinsic (the 6 Tait-Bryan `xyz, xzy, yxz,
+    /// yzx, zxy, zyx`, then the 6 proper `xyx, xzx, yxy, yzy, zxz, zyz`), then
+    /// the same 12 intrinsic.
+    pub const ALL: [EulerConvention; 24] = all_conventions();
+
+    /// Parses a `SciPy` name such as `"xyz"` or `"ZXZ"`.
+    ///
+    /// # Errors
+    ///
+    /// If the name is not three letters from x, y, z, mixes cases, or repeats
+    /// an axis in adjacent positions.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::parse("xyz")?, EulerConvention::NOTES_XYZ);
+    /// assert!(EulerConvention::parse("ZXZ")?.intrinsic);
+    /// assert!(EulerConvention::parse("xYz").is_err());
+    /// assert!(EulerConvention::parse("xxz").is_err());
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub fn parse(s: &str) -> Result<EulerConvention, RotationError> {
+        let unknown = || {
+            RotationError::new(format!(
+                "unknown convention {} (use three letters from x, y, z, e.g. xyz or ZYX)",
+                crate::error::quoted(s)
+            ))
+        };
+        let letters: Vec<char> = s.chars().collect();
+        if letters.len() != 3 {
+            return Err(unknown());
+        }
+        let mut axes = [Axis::X; 3];
+        for (slot, c) in axes.iter_mut().zip(&letters) {
+            *slot = Axis::from_letter(*c).ok_or_else(unknown)?;
+        }
+        let upper = letters.iter().filter(|c| c.is_ascii_uppercase()).count();
+        if upper != 0 && upper != 3 {
+            return Err(RotationError::new(format!(
+                "convention '{s}' mixes cases: use all lowercase (extrinsic, e.g. xyz) or all uppercase (intrinsic, e.g. XYZ)"
+            )));
+        }
+        if axes[0] == axes[1] || axes[1] == axes[2] {
+            return Err(RotationError::new(format!(
+                "convention '{s}' turns about the same axis twice in a row; adjacent letters must differ"
+            )));
+        }
+        Ok(EulerConvention {
+            axes,
+            intrinsic: upper == 3,
+        })
+    }
+
+    /// The `SciPy` name: `"xyz"` (extrinsic) or `"XYZ"` (intrinsic).
+    #[must_use]
+    pub fn name(&self) -> String {
+        self.axes
+            .iter()
+            .map(|a| {
+                if self.intrinsic {
+                    a.letter().to_ascii_uppercase()
+                } else {
+                    a.letter()
+                }
+            })
+            .collect()
+    }
+
+    /// Whether the first and third axes are equal (proper Euler angles).
+    #[must_use]
+    pub fn is_proper(&self) -> bool {
+        self.axes[0] == self.axes[2]
+    }
+
+    /// The matrix product, with α, β, γ the first, second and third angle
+    /// (α belongs to the first letter): `"R = Rz(γ)·Ry(β)·Rx(α)"` for `"xyz"`,
+    /// `"R = Rx(α)·Ry(β)·Rz(γ)"` for `"XYZ"`.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::NOTES_XYZ.formula(), "R = Rz(γ)·Ry(β)·Rx(α)");
+    /// assert_eq!(EulerConvention::parse("XYZ")?.formula(), "R = Rx(α)·Ry(β)·Rz(γ)");
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn formula(&self) -> String {
+        let factor = |i: usize| format!("R{}({})", self.axes[i].letter(), GREEK[i]);
+        let order: [usize; 3] = if self.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
+        let factors: Vec<String> = order.iter().map(|&i| factor(i)).collect();
+        format!("R = {}", factors.join("·"))
+    }
+
+    /// A sentence saying which axes are turned about, in which order:
+    /// `"extrinsic x-y-z: about the fixed world axes x, then y, then z"`.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        let [a, b, c] = self.axes.map(Axis::letter);
+        if self.intrinsic {
+            let [a, b, c] = [a, b, c].map(|l| l.to_ascii_uppercase());
+            format!(
+                "intrinsic {a}-{b}-{c}: about the body's own axes {a}, then the new {b}, then the newer {c}"
+            )
+        } else {
+            format!("extrinsic {a}-{b}-{c}: about the fixed world axes {a}, then {b}, then {c}")
+        }
+    }
+
+    /// The physical gimbal that realises these angles, outer ring first.
+    ///
+    /// For intrinsic `ABC` the outer ring turns by angle 0 about `A`; for
+    /// extrinsic `abc` the outer ring turns by angle 2 (the last applied,
+    /// about the fixed world axis). Each ring's `axis` is its spin axis in its
+    /// parent's frame, and `frame` is the ring's `world_from_ring` orientation
+    /// after turning; the inner ring's frame is `from_euler(self, angles)`.
+    #[must_use]
+    pub fn gimbal_chain(&self, angles: [f64; 3]) -> [GimbalRing; 3] {
+        let order: [usize; 3] = if self.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
+        let mut frame = DQuat::IDENTITY;
+        order.map(|i| {
+            frame *= elementary_quat(self.axes[i], angles[i]);
+            GimbalRing {
+                angle_index: i,
+                axis: self.axes[i],
+                frame: Rotation::from_unit(frame),
+            }
+        })
+    }
+
+    /// The (possibly reversed) axis sequence the decomposition works on, as
+    /// extrinsic: intrinsic `ABC` at `(α, β, γ)` is extrinsic `cba` at
+    /// `(γ, β, α)`.
+    fn extrinsic_sequence(self) -> [Axis; 3] {
+        if self.intrinsic {
+            [self.axes[2], self.axes[1], self.axes[0]]
+        } else {
+            self.axes
+        }
+    }
+}
+
+impl fmt::Display for EulerConvention {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
+/// One ring of a physical gimbal (see [`EulerConvention::gimbal_chain`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GimbalRing {
+    /// Which of the three Euler angles turns this ring.
+    pub angle_index: usize,
+    /// The ring's spin axis, in its parent's frame.
+    pub axis: Axis,
+    /// `world_from_ring`: the ring's orientation after turning.
+    pub frame: Rotation,
+}
+
+/// Euler angles (radians) with a report on gimbal lock.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerAngles {
+    /// The angles α, β, γ belonging to the convention's first, second and
+    /// third letter.
+    pub angles: [f64; 3],
+    /// How close the middle angle is to a lock.
+    pub gimbal: GimbalReport,
+}
+
+/// Whether a conversion to Euler angles hit gimbal lock.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GimbalReport {
+    /// The middle angle is exactly at a lock (so the first and third axes
+    /// coincide): only one combination of α and γ is determined, the third
+    /// angle was set to 0 and the combination put in the first.
+    pub locked: bool,
+    /// Radians from the nearest lock of the middle angle (≥ 0).
+    pub margin: f64,
+    /// Which combination of α and γ survives at the nearest lock.
+    pub survives: Surviving,
+}
+
+/// Which combination of the first and third angles is determined at a lock.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Surviving {
+    /// Only `α + γ`: the first and third rings now spin about the same line
+    /// in the same sense.
+    Sum,
+    /// Only `γ − α`: the first and third rings spin about the same line in
+    /// opposite senses.
+    Difference,
+}
+
+impl Surviving {
+    /// A sentence for the user, e.g. for `"xyz"` at `β = π/2`: `"only γ − α
+    /// is determined; the x turn (α) and the z turn (γ) are about the same
+    /// line in opposite senses, so raising α does what lowering γ does"`.
+    #[must_use]
+    pub fn describe(&self, conv: EulerConvention) -> String {
+        let first = conv.axes[0].letter();
+        let third = conv.axes[2].letter();
+        match self {
+            Surviving::Sum => format!(
+                "only α + γ is determined; the {first} turn (α) and the {third} turn (γ) are about the same line in the same sense, so α and γ move the body the same way"
+            ),
+            Surviving::Difference => format!(
+                "only γ − α is determined; the {first} turn (α) and the {third} turn (γ) are about the same line in opposite senses, so raising α does what lowering γ does"
+            ),
+        }
+    }
+}
+
+/// `from_euler` without the finiteness check.
+pub(crate) fn compose(conv: EulerConvention, angles: [f64; 3]) -> Rotation {
+    let q = |i: usize| elementary_quat(conv.axes[i], angles[i]);
+    let product = if conv.intrinsic {
+        q(0) * q(1) * q(2)
+    } else {
+        q(2) * q(1) * q(0)
+    };
+    Rotation::from_unit(product)
+}
+
+/// The sign of the permutation `(i, j, k)` of `(0, 1, 2)`: +1 even, −1 odd.
+fn parity(i: usize, j: usize, k: usize) -> f64 {
+    if (i + 1) % 3 == j && (j + 1) % 3 == k {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// Wraps an angle from `[−2π, 2π]` into `(−π, π]`.
+fn wrap(a: f64) -> f64 {
+    if a <= -PI {
+        a + 2.0 * PI
+    } else if a > PI {
+        a - 2.0 * PI
+    } else {
+        a
+    }
+}
+
+/// Bernardes & Viollet (2022), as in `SciPy`'s `_compute_euler_from_quat`,
+/// without a threshold: the half sum and half difference are used whenever
+/// both are defined, and the lock branch is taken only when one is not.
+pub(crate) fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
+    let seq = conv.extrinsic_sequence();
+    let (i, j) = (seq[0].index(), seq[1].index());
+    let proper = seq[0] == seq[2];
+    let k = if proper { 3 - i - j } else { seq[2].index() };
+    let sign = parity(i, j, k);
+    let v = [q.x, q.y, q.z];
+    // Permute (and for Tait-Bryan, rotate by π/4) into the proper-Euler form
+    // a + b·e_i + c·e_j + d·e_k with a = cos(β/2)cos((θ1+θ3)/2) etc.
+    let (a, b, c, d) = if proper {
+        (q.w, v[i], v[j], v[k] * sign)
+    } else {
+        (
+            q.w - v[j],
+            v[i] + v[k] * sign,
+            v[j] + q.w,
+            v[k] * sign - v[i],
+        )
+    };
+    let n_ab = a.hypot(b);
+    let n_cd = c.hypot(d);
+    // margin = min(β', π − β') for the proper-form middle angle β' ∈ [0, π],
+    // each computed from its own atan2 so that both ends are accurate.
+    let near_zero = n_cd <= n_ab;
+    let margin = 2.0
+        * if near_zero {
+            n_cd.atan2(n_ab)
+        } else {
+            n_ab.atan2(n_cd)
+        };
+    let middle_proper = if near_zero { margin } else { PI - margin };
+    let middle = if proper {
+        middle_proper
+    } else {
+        middle_proper - FRAC_PI_2
+    };
+
+    let half_sum = b.atan2(a);
+    let half_diff = d.atan2(c);
+    let tb_sign = if proper { 1.0 } else { sign };
+    let sum_undefined = a == 0.0 && b == 0.0;
+    let diff_undefined = c == 0.0 && d == 0.0;
+    let locked = sum_undefined || diff_undefined;
+    // Final angles: at a lock the third is 0 and the surviving combination
+    // goes into the first.
+    let (first, third) = if diff_undefined {
+        (
+            if conv.intrinsic {
+                tb_sign * 2.0 * half_sum
+            } else {
+                2.0 * half_sum
+            },
+            0.0,
+        )
+    } else if sum_undefined {
+        (
+            if conv.intrinsic {
+                tb_sign * 2.0 * half_diff
+            } else {
+                -2.0 * half_diff
+            },
+            0.0,
+        )
+    } else {
+        let t1 = half_sum - half_diff;
+        let t3 = tb_sign * (half_sum + half_diff);
+        if conv.intrinsic { (t3, t1) } else { (t1, t3) }
+    };
+    // At β' = 0 only θ1 + θ3' survives, at β' = π only θ3' − θ1, where
+    // θ3' = tb_sign·θ3; Sum/Difference are symmetric in θ1 ↔ θ3.
+    let sum_at_zero = tb_sign > 0.0;
+    let survives = if near_zero == sum_at_zero {
+        Surviving::Sum
+    } else {
+        Surviving::Difference
+    };
+    EulerAngles {
+        angles: [wrap(first), middle, wrap(third)],
+        gimbal: GimbalReport {
+            locked,
+            margin,
+            survives,
+        },
+    }
+}

@@ -1,0 +1,654 @@
+//! Unit tests of the rotation core (sweeps and properties live in `tests/`).
+#![allow(
+    clippy::unwrap_used,
+    clippy::float_cmp,
+    reason = "tests: a panic is the failure report, and exact float results are the point"
+)]
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_6, PI};
+
+use crate::{
+    Axis, DMat3, DQuat, DVec3, EulerConvention, MATRIX_TOLERANCE, Rotation, SplitMix64, Surviving,
+    matrix_check, nearest_rotation, random_rotation,
+};
+
+const EPS: f64 = f64::EPSILON;
+
+fn quat_error(a: &Rotation, b: &Rotation) -> f64 {
+    let d = |q: DQuat| {
+        let e = a.quat() - q;
+        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
+    };
+    d(b.quat()).min(d(-b.quat()))
+}
+
+fn matrix_error(a: DMat3, b: DMat3) -> f64 {
+    (a - b)
+        .to_cols_array()
+        .iter()
+        .fold(0.0, |m, x| m.max(x.abs()))
+}
+
+fn rows(m: [[f64; 3]; 3]) -> DMat3 {
+    DMat3::from_cols_array_2d(&m).transpose()
+}
+
+/// The middle-angle values at which `conv` locks.
+fn locks(conv: EulerConvention) -> [f64; 2] {
+    if conv.is_proper() {
+        [0.0, PI]
+    } else {
+        [-FRAC_PI_2, FRAC_PI_2]
+    }
+}
+
+/// `lock` moved `delta` into the valid range.
+fn toward_inside(lock: f64, delta: f64) -> f64 {
+    if lock > 0.0 {
+        lock - delta
+    } else {
+        lock + delta
+    }
+}
+
+#[test]
+fn zero_and_non_finite_quaternions_are_rejected() {
+    let zero = Rotation::from_quat_wxyz([0.0, 0.0, -0.0, 0.0]).unwrap_err();
+    assert_eq!(zero.to_string(), "zero quaternion has no direction");
+    let nan = Rotation::from_quat_wxyz([f64::NAN, 0.0, 0.0, 1.0]).unwrap_err();
+    assert!(nan.to_string().contains("finite"), "{nan}");
+    let inf = Rotation::from_dquat(DQuat::from_xyzw(f64::INFINITY, 0.0, 0.0, 1.0)).unwrap_err();
+    assert!(inf.to_string().contains("finite"), "{inf}");
+}
+
+#[test]
+fn tiny_and_huge_quaternions_normalise() {
+    let tiny = Rotation::from_quat_wxyz([1e-300, 1e-300, 0.0, 0.0]).unwrap();
+    let huge = Rotation::from_quat_wxyz([1e300, 1e300, 0.0, 0.0]).unwrap();
+    let want = Rotation::from_axis_angle(DVec3::X, FRAC_PI_2).unwrap();
+    assert!(tiny.approx_eq(&want, 2.0 * EPS));
+    assert!(huge.approx_eq(&want, 2.0 * EPS));
+    let sub = Rotation::from_quat_wxyz([5e-324, 0.0, 0.0, 0.0]).unwrap();
+    assert_eq!(sub.wxyz(), [1.0, 0.0, 0.0, 0.0]);
+}
+
+#[test]
+fn normalising_is_idempotent() {
+    let mut rng = SplitMix64::new(1);
+    for _ in 0..10_000 {
+        let raw = [0; 4].map(|_| rng.range(-3.0, 3.0));
+        let r = Rotation::from_quat_wxyz(raw).unwrap();
+        assert_eq!(Rotation::from_quat_wxyz(r.wxyz()).unwrap().wxyz(), r.wxyz());
+    }
+}
+
+#[test]
+fn stored_sign_is_kept_and_equality_ignores_it() {
+    let r = Rotation::from_quat_wxyz([-0.5, 0.5, -0.5, 0.5]).unwrap();
+    assert_eq!(r.wxyz(), [-0.5, 0.5, -0.5, 0.5]);
+    assert_eq!(r.canonical().wxyz(), [0.5, -0.5, 0.5, -0.5]);
+    assert_eq!(r, r.negated());
+    assert_eq!(r.negated().wxyz(), [0.5, -0.5, 0.5, -0.5]);
+    let half_turn = Rotation::from_quat_wxyz([0.0, -1.0, 0.0, 0.0]).unwrap();
+    assert_eq!(half_turn.canonical().wxyz(), [0.0, 1.0, 0.0, 0.0]);
+    let v = DVec3::new(0.3, -0.2, 0.9);
+    assert!((r.apply(v) - r.negated().apply(v)).length() < 1e-15);
+}
+
+#[test]
+fn reflection_messages_format_det_with_three_digits() {
+    let flip = DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0));
+    let err = Rotation::from_matrix(flip).unwrap_err();
+    assert_eq!(err.to_string(), "not a rotation: det = -1 (a reflection)");
+    let squashed = DMat3::from_diagonal(DVec3::new(-0.998, 1.0, 1.0));
+    let err = Rotation::from_matrix(squashed).unwrap_err().to_string();
+    assert!(
+        err.starts_with("not a rotation: det = -0.998 (a reflection)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn non_orthogonal_matrices_are_rejected_with_the_error_and_det() {
+    let sheared = rows([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let err = Rotation::from_matrix(sheared).unwrap_err().to_string();
+    assert!(
+        err.contains("not orthonormal") && err.contains("det = 1"),
+        "{err}"
+    );
+    let check = matrix_check(sheared);
+    assert!(check.orthogonality_error > MATRIX_TOLERANCE && check.finite);
+    let nan = rows([[f64::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    assert!(
+        Rotation::from_matrix(nan)
+            .unwrap_err()
+            .to_string()
+            .contains("finite")
+    );
+    let almost = DMat3::from_diagonal(DVec3::splat(1.0 + 1e-8));
+    assert!(Rotation::from_matrix(almost).is_ok());
+}
+
+#[test]
+fn shepperd_round_trips_every_branch() {
+    let mut rng = SplitMix64::new(2);
+    let mut cases: Vec<Rotation> = (0..2000).map(|_| random_rotation(&mut rng)).collect();
+    for axis in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -1.0, 2.0)] {
+        cases.push(Rotation::from_axis_angle(axis, PI).unwrap());
+        cases.push(Rotation::from_axis_angle(axis, PI - 1e-9).unwrap());
+    }
+    for r in cases {
+        let back = Rotation::from_matrix(r.to_matrix()).unwrap();
+        assert!(quat_error(&r, &back) <= 4.0 * EPS, "{r:?} -> {back:?}");
+    }
+}
+
+#[test]
+fn matrices_are_special_orthogonal() {
+    let mut rng = SplitMix64::new(3);
+    for _ in 0..1000 {
+        let check = matrix_check(random_rotation(&mut rng).to_matrix());
+        assert!(check.orthogonality_error < 8.0 * EPS, "{check:?}");
+        assert!((check.det - 1.0).abs() < 8.0 * EPS);
+    }
+}
+
+#[test]
+fn axis_angle_conventions() {
+    assert_eq!(Rotation::IDENTITY.to_axis_angle(), (DVec3::X, 0.0));
+    let r = Rotation::from_axis_angle(DVec3::new(0.0, 0.0, -2.0), 0.5).unwrap();
+    let (axis, angle) = r.to_axis_angle();
+    assert!((axis - DVec3::new(0.0, 0.0, -1.0)).length() < 1e-15);
+    assert!((angle - 0.5).abs() < 1e-15);
+    let (axis, angle) = Rotation::from_axis_angle(DVec3::Y, -2.0)
+        .unwrap()
+        .to_axis_angle();
+    assert!((axis + DVec3::Y).length() < 1e-15 && (angle - 2.0).abs() < 1e-15);
+    assert!(
+        Rotation::from_axis_angle(DVec3::ZERO, 1.0)
+            .unwrap_err()
+            .to_string()
+            .contains("zero axis")
+    );
+    assert!(Rotation::from_axis_angle(DVec3::X, f64::NAN).is_err());
+    assert!(Rotation::from_axis_angle(DVec3::new(f64::INFINITY, 0.0, 0.0), 1.0).is_err());
+}
+
+#[test]
+fn tiny_angles_survive_axis_angle_and_rotation_vectors() {
+    for angle in [1e-3, 1e-8, 1e-12, 1e-20, 1e-300] {
+        let axis = DVec3::new(1.0, 2.0, -2.0) / 3.0;
+        let r = Rotation::from_rotation_vector(axis * angle).unwrap();
+        let (a, theta) = r.to_axis_angle();
+        assert!(
+            ((theta - angle) / angle).abs() < 4.0 * EPS,
+            "{angle}: {theta}"
+        );
+        assert!((a - axis).length() < 4.0 * EPS);
+        let v = r.to_rotation_vector();
+        assert!(((v - axis * angle) / angle).length() < 4.0 * EPS);
+        let same = Rotation::from_axis_angle(axis, angle).unwrap();
+        assert!(quat_error(&r, &same) <= EPS);
+    }
+    assert_eq!(
+        Rotation::from_rotation_vector(DVec3::ZERO).unwrap(),
+        Rotation::IDENTITY
+    );
+    assert!(Rotation::from_rotation_vector(DVec3::new(f64::NAN, 0.0, 0.0)).is_err());
+}
+
+#[test]
+fn rotation_vectors_round_trip() {
+    let mut rng = SplitMix64::new(4);
+    for _ in 0..2000 {
+        let r = random_rotation(&mut rng);
+        let back = Rotation::from_rotation_vector(r.to_rotation_vector()).unwrap();
+        assert!(quat_error(&r, &back) <= 4.0 * EPS);
+        let (axis, angle) = r.to_axis_angle();
+        assert!((0.0..=PI).contains(&angle));
+        assert!(quat_error(&r, &Rotation::from_axis_angle(axis, angle).unwrap()) <= 4.0 * EPS);
+    }
+}
+
+#[test]
+fn composition_order_matches_matrices() {
+    let mut rng = SplitMix64::new(5);
+    for _ in 0..200 {
+        let (s, t) = (random_rotation(&mut rng), random_rotation(&mut rng));
+        assert!(matrix_error((s * t).to_matrix(), s.to_matrix() * t.to_matrix()) < 8.0 * EPS);
+        assert_eq!(s * t, s.after(&t));
+        let v = DVec3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        );
+        assert!((s * (t * v) - s.apply(t.apply(v))).length() < 8.0 * EPS);
+        assert!((s.to_matrix() * v - s.apply(v)).length() < 8.0 * EPS);
+        assert!((s * s.inverse()).approx_eq(&Rotation::IDENTITY, 4.0 * EPS));
+    }
+}
+
+#[test]
+fn geodesic_angle_is_accurate() {
+    let a = Rotation::from_axis_angle(DVec3::new(1.0, 1.0, 0.0), 0.7).unwrap();
+    for angle in [1e-14, 1e-6, 0.5, 3.0, PI] {
+        let b = Rotation::from_axis_angle(DVec3::new(0.0, 0.3, 1.0), angle).unwrap() * a;
+        let got = a.angle_to(&b);
+        assert!(
+            (got - angle).abs() <= 1e-15 + 8.0 * EPS * angle,
+            "{angle}: {got}"
+        );
+        assert!((b.angle_to(&a) - got).abs() < 1e-15);
+        assert!((a.angle_to(&b.negated()) - got).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn polar_form_uses_the_stored_sign() {
+    let r = Rotation::from_axis_angle(DVec3::Z, 1.0).unwrap();
+    let p = r.polar();
+    assert!((p.half_angle - 0.5).abs() < 1e-15 && (p.axis - DVec3::Z).length() < 1e-15);
+    let n = r.negated().polar();
+    // −q = cos(α + π) + u sin(α + π) = cos(π − α) + (−u) sin(π − α).
+    assert!((n.half_angle - (PI - 0.5)).abs() < 1e-15 && (n.axis + DVec3::Z).length() < 1e-15);
+    assert_eq!(Rotation::IDENTITY.polar().axis, DVec3::X);
+}
+
+// ---- the notes' worked examples ----
+
+#[test]
+fn notes_xyz_matrix_product() {
+    let (a, b, c) = (0.4, -1.1, 2.5);
+    let m = Rotation::from_euler(EulerConvention::NOTES_XYZ, [a, b, c])
+        .unwrap()
+        .to_matrix();
+    let (sa, ca) = f64::sin_cos(a);
+    let (sb, cb) = f64::sin_cos(b);
+    let (sg, cg) = f64::sin_cos(c);
+    let want = rows([
+        [cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa],
+        [sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa],
+        [-sb, cb * sa, cb * ca],
+    ]);
+    assert!(matrix_error(m, want) < 8.0 * EPS);
+    let z = Rotation::elementary(Axis::Z, c).to_matrix();
+    let y = Rotation::elementary(Axis::Y, b).to_matrix();
+    let x = Rotation::elementary(Axis::X, a).to_matrix();
+    assert!(matrix_error(m, z * y * x) < 8.0 * EPS);
+}
+
+#[test]
+fn notes_elementary_matrices() {
+    let t: f64 = 0.8;
+    let (s, c) = t.sin_cos();
+    let cases = [
+        (Axis::X, [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]),
+        (Axis::Y, [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]),
+        (Axis::Z, [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]),
+    ];
+    for (axis, m) in cases {
+        assert!(matrix_error(Rotation::elementary(axis, t).to_matrix(), rows(m)) < 4.0 * EPS);
+    }
+}
+
+#[test]
+fn notes_example_matrix_is_x_pi6_after_z_pi3() {
+    let r3 = 3f64.sqrt();
+    let m = rows([
+        [0.5, -r3 / 2.0, 0.0],
+        [0.75, r3 / 4.0, -0.5],
+        [r3 / 4.0, 0.25, r3 / 2.0],
+    ]);
+    let r = Rotation::from_matrix(m).unwrap();
+    let zyx = EulerConvention::parse("zyx").unwrap();
+    let want = Rotation::from_euler(zyx, [FRAC_PI_3, 0.0, FRAC_PI_6]).unwrap();
+    assert!(r.approx_eq(&want, 4.0 * EPS));
+    let e = r.to_euler(zyx).angles;
+    assert!(
+        (e[0] - FRAC_PI_3).abs() < 1e-15 && e[1].abs() < 1e-15 && (e[2] - FRAC_PI_6).abs() < 1e-15
+    );
+}
+
+#[test]
+fn notes_gimbal_locked_matrix_depends_only_on_gamma_plus_minus_alpha() {
+    for (beta, sign) in [(-FRAC_PI_2, 1.0), (FRAC_PI_2, -1.0)] {
+        let (a, c) = (0.3, 1.2);
+        let k: f64 = c + sign * a;
+        let (s, co) = k.sin_cos();
+        // Upper signs for β = −π/2 (γ + α), lower for β = π/2 (γ − α).
+        let want = rows([
+            [0.0, -s, -sign * co],
+            [0.0, co, -sign * s],
+            [sign, 0.0, 0.0],
+        ]);
+        let m = Rotation::from_euler(EulerConvention::NOTES_XYZ, [a, beta, c])
+            .unwrap()
+            .to_matrix();
+        assert!(matrix_error(m, want) < 8.0 * EPS);
+        let shifted =
+            Rotation::from_euler(EulerConvention::NOTES_XYZ, [a + 0.5, beta, c - sign * 0.5])
+                .unwrap();
+        assert!(matrix_error(shifted.to_matrix(), want) < 8.0 * EPS);
+    }
+}
+
+#[test]
+fn notes_thirty_degrees_about_x() {
+    let r =
+        Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0]).unwrap();
+    let h = 15f64.to_radians();
+    let want = Rotation::from_quat_wxyz([h.cos(), h.sin(), 0.0, 0.0]).unwrap();
+    assert!(quat_error(&r, &want) < 1e-12);
+}
+
+// ---- Euler conventions ----
+
+#[test]
+fn all_conventions_are_distinct_ordered_and_parse_back() {
+    let names: Vec<String> = EulerConvention::ALL
+        .iter()
+        .map(EulerConvention::name)
+        .collect();
+    assert_eq!(&names[..6], ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx"]);
+    assert_eq!(&names[6..12], ["xyx", "xzx", "yxy", "yzy", "zxz", "zyz"]);
+    assert_eq!(names[12], "XYZ");
+    assert_eq!(names[23], "ZYZ");
+    for conv in EulerConvention::ALL {
+        assert_eq!(EulerConvention::parse(&conv.name()).unwrap(), conv);
+        assert_eq!(conv.to_string(), conv.name());
+    }
+    let set: std::collections::HashSet<_> = EulerConvention::ALL.iter().collect();
+    assert_eq!(set.len(), 24);
+}
+
+#[test]
+fn convention_parse_errors_are_clear() {
+    let bad = EulerConvention::parse("xyq").unwrap_err().to_string();
+    assert_eq!(
+        bad,
+        "unknown convention 'xyq' (use three letters from x, y, z, e.g. xyz or ZYX)"
+    );
+    assert!(
+        EulerConvention::parse("xyzx")
+            .unwrap_err()
+            .to_string()
+            .contains("unknown")
+    );
+    assert!(EulerConvention::parse("").is_err());
+    assert!(
+        EulerConvention::parse("Xyz")
+            .unwrap_err()
+            .to_string()
+            .contains("mixes cases")
+    );
+    assert!(
+        EulerConvention::parse("zzy")
+            .unwrap_err()
+            .to_string()
+            .contains("adjacent")
+    );
+    assert!(
+        EulerConvention::parse("XYY")
+            .unwrap_err()
+            .to_string()
+            .contains("adjacent")
+    );
+}
+
+#[test]
+fn formulas_and_descriptions() {
+    let zxz = EulerConvention::parse("zxz").unwrap();
+    assert_eq!(zxz.formula(), "R = Rz(γ)·Rx(β)·Rz(α)");
+    assert!(zxz.is_proper() && !EulerConvention::NOTES_XYZ.is_proper());
+    assert_eq!(
+        EulerConvention::NOTES_XYZ.describe(),
+        "extrinsic x-y-z: about the fixed world axes x, then y, then z"
+    );
+    assert!(
+        EulerConvention::parse("ZYX")
+            .unwrap()
+            .describe()
+            .starts_with("intrinsic Z-Y-X")
+    );
+}
+
+#[test]
+fn every_convention_matches_its_formula() {
+    let mut rng = SplitMix64::new(6);
+    for conv in EulerConvention::ALL {
+        let angles = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
+        let r = Rotation::from_euler(conv, angles).unwrap();
+        let e = |i: usize| Rotation::elementary(conv.axes[i], angles[i]);
+        let want = if conv.intrinsic {
+            e(0) * e(1) * e(2)
+        } else {
+            e(2) * e(1) * e(0)
+        };
+        assert!(r.approx_eq(&want, 4.0 * EPS), "{conv}");
+        // Intrinsic ABC at (α, β, γ) is extrinsic cba at (γ, β, α).
+        let reversed = EulerConvention {
+            axes: [conv.axes[2], conv.axes[1], conv.axes[0]],
+            intrinsic: !conv.intrinsic,
+        };
+        let other = Rotation::from_euler(reversed, [angles[2], angles[1], angles[0]]).unwrap();
+        assert!(r.approx_eq(&other, 4.0 * EPS), "{conv}");
+    }
+    assert!(Rotation::from_euler(EulerConvention::NOTES_XYZ, [0.0, f64::NAN, 0.0]).is_err());
+}
+
+fn check_round_trip(conv: EulerConvention, angles: [f64; 3]) -> (f64, f64) {
+    let r = Rotation::from_euler(conv, angles).unwrap();
+    let e = r.to_euler(conv);
+    let back = Rotation::from_euler(conv, e.angles).unwrap();
+    let [a, b, c] = e.angles;
+    assert!(
+        a > -PI && a <= PI && c > -PI && c <= PI,
+        "{conv} {angles:?} -> {:?}",
+        e.angles
+    );
+    if conv.is_proper() {
+        assert!((0.0..=PI).contains(&b), "{conv} {angles:?} -> {b}");
+    } else {
+        assert!(
+            (-FRAC_PI_2..=FRAC_PI_2).contains(&b),
+            "{conv} {angles:?} -> {b}"
+        );
+    }
+    let m = r.to_matrix();
+    let from_m = Rotation::from_matrix(m).unwrap();
+    let m_back = Rotation::from_euler(conv, from_m.to_euler(conv).angles)
+        .unwrap()
+        .to_matrix();
+    (quat_error(&r, &back) / EPS, matrix_error(m, m_back) / EPS)
+}
+
+#[test]
+fn euler_round_trips_everywhere_including_near_and_at_lock() {
+    let mut rng = SplitMix64::new(7);
+    let mut worst = (0.0_f64, 0.0_f64);
+    for conv in EulerConvention::ALL {
+        for _ in 0..300 {
+            let middle = if conv.is_proper() {
+                rng.range(0.0, PI)
+            } else {
+                rng.range(-FRAC_PI_2, FRAC_PI_2)
+            };
+            let angles = [rng.range(-PI, PI), middle, rng.range(-PI, PI)];
+            let (q, m) = check_round_trip(conv, angles);
+            worst = (worst.0.max(q), worst.1.max(m));
+            for lock in locks(conv) {
+                for delta in [1e-3, 1e-6, 1e-9, 1e-12, 0.0] {
+                    let angles = [
+                        rng.range(-PI, PI),
+                        toward_inside(lock, delta),
+                        rng.range(-PI, PI),
+                    ];
+                    let (q, m) = check_round_trip(conv, angles);
+                    worst = (worst.0.max(q), worst.1.max(m));
+                }
+            }
+        }
+    }
+    assert!(
+        worst.0 <= 4.0 && worst.1 <= 12.0,
+        "worst quat {} eps, matrix {} eps",
+        worst.0,
+        worst.1
+    );
+}
+
+/// A quaternion at which `conv`'s decomposition is exactly degenerate.
+fn exactly_locked(conv: EulerConvention, at_zero: bool, t: f64) -> Rotation {
+    let seq = if conv.intrinsic {
+        [conv.axes[2], conv.axes[1], conv.axes[0]]
+    } else {
+        conv.axes
+    };
+    let (i, j) = (seq[0].index(), seq[1].index());
+    let proper = seq[0] == seq[2];
+    let k = if proper { 3 - i - j } else { seq[2].index() };
+    let sign = if (i + 1) % 3 == j { 1.0 } else { -1.0 };
+    let (s, c) = t.sin_cos();
+    let mut q = [0.0; 4]; // w, x, y, z
+    if proper {
+        // Zero side: c = q_j = 0, d = q_k = 0. π side: a = w = 0, b = q_i = 0.
+        if at_zero {
+            (q[0], q[1 + i]) = (c, s);
+        } else {
+            (q[1 + j], q[1 + k]) = (c, s);
+        }
+    } else if at_zero {
+        // c = q_j + w = 0, d = sign q_k − q_i = 0.
+        (q[0], q[1 + j], q[1 + i], q[1 + k]) = (c, -c, s, sign * s);
+    } else {
+        // a = w − q_j = 0, b = q_i + sign q_k = 0.
+        (q[0], q[1 + j], q[1 + i], q[1 + k]) = (c, c, s, -sign * s);
+    }
+    Rotation::from_quat_wxyz(q).unwrap()
+}
+
+#[test]
+fn exact_lock_is_reported_with_third_angle_zero() {
+    for conv in EulerConvention::ALL {
+        for at_zero in [true, false] {
+            for t in [0.3, -2.0, 1.0] {
+                let r = exactly_locked(conv, at_zero, t);
+                let e = r.to_euler(conv);
+                assert!(e.gimbal.locked, "{conv} {at_zero} {t}");
+                assert_eq!(e.gimbal.margin, 0.0);
+                assert_eq!(e.angles[2], 0.0);
+                let back = Rotation::from_euler(conv, e.angles).unwrap();
+                assert!(quat_error(&r, &back) <= 4.0 * EPS, "{conv}: {:?}", e.angles);
+            }
+        }
+    }
+}
+
+#[test]
+fn not_locked_unless_exactly_degenerate() {
+    for conv in EulerConvention::ALL {
+        for lock in locks(conv) {
+            let r = Rotation::from_euler(conv, [0.4, toward_inside(lock, 1e-12), -0.9]).unwrap();
+            let g = r.to_euler(conv).gimbal;
+            assert!(!g.locked, "{conv}");
+            assert!((g.margin - 1e-12).abs() < 1e-15, "{conv}: {}", g.margin);
+        }
+    }
+}
+
+#[test]
+fn surviving_combination_is_the_one_that_is_determined() {
+    for conv in EulerConvention::ALL {
+        for lock in locks(conv) {
+            let (a, c) = (0.7, -0.4);
+            let r = Rotation::from_euler(conv, [a, lock, c]).unwrap();
+            let report = r.to_euler(conv).gimbal;
+            assert!(report.margin < 1e-15);
+            let d = 0.9;
+            // Keep the surviving combination fixed: Sum → (a + d, c − d); Difference → (a + d, c + d).
+            let c2 = match report.survives {
+                Surviving::Sum => c - d,
+                Surviving::Difference => c + d,
+            };
+            let moved = Rotation::from_euler(conv, [a + d, lock, c2]).unwrap();
+            assert!(
+                r.approx_eq(&moved, 8.0 * EPS),
+                "{conv} at {lock}: {:?}",
+                report.survives
+            );
+            // ...while the other combination changes the rotation.
+            let c3 = match report.survives {
+                Surviving::Sum => c + d,
+                Surviving::Difference => c - d,
+            };
+            let other = Rotation::from_euler(conv, [a + d, lock, c3]).unwrap();
+            assert!(r.angle_to(&other) > 0.1, "{conv}");
+        }
+    }
+    let xyz = EulerConvention::NOTES_XYZ;
+    let at = |beta: f64| {
+        Rotation::from_euler(xyz, [0.0, beta, 0.0])
+            .unwrap()
+            .to_euler(xyz)
+            .gimbal
+            .survives
+    };
+    assert_eq!(
+        at(-FRAC_PI_2),
+        Surviving::Sum,
+        "notes: β = −π/2 leaves γ + α"
+    );
+    assert_eq!(
+        at(FRAC_PI_2),
+        Surviving::Difference,
+        "notes: β = π/2 leaves γ − α"
+    );
+    assert!(
+        Surviving::Difference
+            .describe(xyz)
+            .starts_with("only γ − α is determined")
+    );
+    assert!(
+        Surviving::Sum
+            .describe(xyz)
+            .starts_with("only α + γ is determined")
+    );
+}
+
+#[test]
+fn gimbal_chain_builds_the_rotation_outer_ring_first() {
+    let angles = [0.3, -0.8, 1.9];
+    for conv in EulerConvention::ALL {
+        let chain = conv.gimbal_chain(angles);
+        let outer = if conv.intrinsic { 0 } else { 2 };
+        assert_eq!(chain[0].angle_index, outer);
+        assert_eq!(chain[2].angle_index, 2 - outer);
+        assert_eq!(chain[0].axis, conv.axes[outer]);
+        let inner = Rotation::from_euler(conv, angles).unwrap();
+        assert!(chain[2].frame.approx_eq(&inner, 4.0 * EPS), "{conv}");
+        let first = Rotation::elementary(chain[0].axis, angles[outer]);
+        assert!(chain[0].frame.approx_eq(&first, 0.0));
+        let mid = first * Rotation::elementary(chain[1].axis, angles[1]);
+        assert!(chain[1].frame.approx_eq(&mid, 4.0 * EPS));
+    }
+}
+
+#[test]
+fn nearest_rotation_recovers_and_corrects() {
+    let mut rng = SplitMix64::new(8);
+    for _ in 0..200 {
+        let r = random_rotation(&mut rng);
+        let (got, dist) = nearest_rotation(r.to_matrix()).unwrap();
+        assert!(quat_error(&got, &r) < 8.0 * EPS && dist < 1e-14);
+        let noisy =
+            r.to_matrix() * 1.5 + DMat3::from_cols_array(&[0; 9].map(|_| rng.range(-1e-3, 1e-3)));
+        let (got, _) = nearest_rotation(noisy).unwrap();
+        assert!(got.angle_to(&r) < 1e-2);
+    }
+    // A reflection maps to a rotation at distance 2 (one column flipped).
+    let (got, dist) = nearest_rotation(DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0))).unwrap();
+    assert!((dist - 2.0).abs() < 1e-14, "{dist}");
+    assert!((matrix_check(got.to_matrix()).det - 1.0).abs() < 1e-14);
+    assert!(nearest_rotation(DMat3::ZERO).is_ok());
+    assert!(nearest_rotation(DMat3::from_diagonal(DVec3::splat(f64::NAN))).is_err());
+}

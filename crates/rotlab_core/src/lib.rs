@@ -94,14 +94,16 @@ mod euler;
 mod matrix;
 mod random;
 mod rotation;
+mod rotation2;
 pub mod text;
 
 pub use error::RotationError;
 pub use euler::{Axis, EulerAngles, EulerConvention, GimbalReport, GimbalRing, Surviving};
-pub use glam::{DMat3, DQuat, DVec3};
+pub use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
 pub use matrix::{MATRIX_TOLERANCE, MatrixCheck, matrix_check, nearest_rotation};
 pub use random::{SplitMix64, random_rotation};
 pub use rotation::{Polar, Rotation};
+pub use rotation2::Rotation2;
 
 #[cfg(test)]
 mod tests;

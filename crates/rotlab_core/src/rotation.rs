@@ -88,7 +88,7 @@ pub(crate) fn robust_length(v: DVec3) -> f64 {
 }
 
 /// `sin(x)/x`, by its Taylor series near 0 so that tiny angles lose nothing.
-fn sinc(x: f64) -> f64 {
+pub(crate) fn sinc(x: f64) -> f64 {
     if x.abs() < 1e-2 {
         let x2 = x * x;
         1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0)))
@@ -407,6 +407,107 @@ impl Rotation {
             axis,
             half_angle: n.atan2(self.0.w),
         }
+    }
+}
+
+impl Rotation {
+    /// The notes' exponential `e^{uα} = cos α + u sin α` of the pure
+    /// quaternion `v = uα` (α = ‖v‖): the rotation about `u` through `2α`.
+    /// So `exp(v) == from_rotation_vector(2v)`.
+    ///
+    /// # Errors
+    ///
+    /// If a component of `v` is not finite or its length overflows.
+    ///
+    /// ```
+    /// use rotlab_core::{DVec3, Rotation};
+    /// use std::f64::consts::FRAC_PI_4;
+    /// // e^{iπ/4}: a quarter turn about x.
+    /// let r = Rotation::exp(DVec3::X * FRAC_PI_4)?;
+    /// let (axis, angle) = r.to_axis_angle();
+    /// assert!((angle - 2.0 * FRAC_PI_4).abs() < 1e-15 && axis == DVec3::X);
+    /// assert!((r.log() - DVec3::X * FRAC_PI_4).length() < 1e-15);
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub fn exp(v: DVec3) -> Result<Rotation, RotationError> {
+        let alpha = robust_length(v);
+        if !alpha.is_finite() {
+            return Err(RotationError::new("exponent must be a finite vector"));
+        }
+        let s = sinc(alpha);
+        Ok(Self::from_unit(DQuat::from_xyzw(
+            v.x * s,
+            v.y * s,
+            v.z * s,
+            alpha.cos(),
+        )))
+    }
+
+    /// The logarithm of the stored quaternion: the pure quaternion `uα` with
+    /// `q = e^{uα}` and `α ∈ [0, π]` (the stored sign is respected, so
+    /// `exp(log q) = q` exactly up to rounding, not just up to sign). For the
+    /// canonical sign, `α ≤ π/2` and `2·log` is the rotation vector.
+    #[must_use]
+    pub fn log(&self) -> DVec3 {
+        let v = DVec3::new(self.0.x, self.0.y, self.0.z);
+        let n = robust_length(v);
+        if n == 0.0 {
+            // q = ±1: log(1) = 0; −1 = e^{uπ} for any u, so pick x.
+            return if self.0.w < 0.0 {
+                DVec3::X * std::f64::consts::PI
+            } else {
+                DVec3::ZERO
+            };
+        }
+        v * (n.atan2(self.0.w) / n)
+    }
+
+    /// `T^t`: the rotation about the same axis through `t` times the angle,
+    /// with the angle in `[0, π]` (the canonical sign, so the path from the
+    /// identity is the short one). `powf(0.5)` is the halfway rotation;
+    /// `t` should be finite.
+    ///
+    /// ```
+    /// use rotlab_core::{DVec3, Rotation};
+    /// let t = Rotation::from_axis_angle(DVec3::new(1.0, 2.0, 3.0), 1.2)?;
+    /// let third = t.powf(1.0 / 3.0);
+    /// assert!((third * third * third).approx_eq(&t, 1e-15));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn powf(&self, t: f64) -> Rotation {
+        let q = self.canonical().0;
+        let v = DVec3::new(q.x, q.y, q.z);
+        let n = robust_length(v);
+        if n == 0.0 {
+            return Rotation::IDENTITY;
+        }
+        let alpha = n.atan2(q.w);
+        let (s, c) = (t * alpha).sin_cos();
+        Self::from_unit(DQuat::from_xyzw(
+            v.x * (s / n),
+            v.y * (s / n),
+            v.z * (s / n),
+            c,
+        ))
+    }
+
+    /// The halfway rotation `S` from the identity to `T` (the short way):
+    /// `S ∘ S = T`. Computed as `(1 + q)/‖1 + q‖` for the canonical `q`,
+    /// which is exact to rounding.
+    ///
+    /// ```
+    /// use rotlab_core::{Axis, Rotation};
+    /// let t = Rotation::elementary(Axis::Y, 2.0);
+    /// let s = t.sqrt();
+    /// assert!((s * s).approx_eq(&t, 1e-15));
+    /// assert!((s.to_axis_angle().1 - 1.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn sqrt(&self) -> Rotation {
+        let q = self.canonical().0;
+        let half = DQuat::from_xyzw(q.x, q.y, q.z, 1.0 + q.w);
+        Rotation(half * (1.0 / half.length()))
     }
 }
 

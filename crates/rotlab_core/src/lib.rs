@@ -91,6 +91,7 @@
 mod eigen;
 mod error;
 mod euler;
+pub mod interp;
 mod matrix;
 mod random;
 mod rotation;

@@ -172,7 +172,11 @@ fn any_rotation() -> impl Strategy<Value = Rotation> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn parsers_never_panic(s in any::<String>()) {

@@ -1,0 +1,157 @@
+//! Sweeps over all 24 conventions: random angles, and the middle angle
+//! 1e-3 … 1e-12 from each lock and exactly at it. Quaternions are compared up
+//! to sign, matrices entry by entry, in multiples of `f64::EPSILON`.
+#![allow(clippy::unwrap_used, reason = "tests: a panic is the failure report")]
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use rotlab_core::{Axis, DMat3, DQuat, DVec3, EulerConvention, Rotation, SplitMix64};
+
+const EPS: f64 = f64::EPSILON;
+
+fn quat_error(a: DQuat, b: DQuat) -> f64 {
+    let d = |q: DQuat| {
+        let e = a - q;
+        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
+    };
+    d(b).min(d(-b))
+}
+
+fn matrix_error(a: DMat3, b: DMat3) -> f64 {
+    (a - b)
+        .to_cols_array()
+        .iter()
+        .fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// The notes' `X_α`, `Y_β`, `Z_γ`, written out independently of the library.
+fn notes_matrix(axis: Axis, t: f64) -> DMat3 {
+    let (s, c) = t.sin_cos();
+    let rows = match axis {
+        Axis::X => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        Axis::Y => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        Axis::Z => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    };
+    DMat3::from_cols_array_2d(&rows).transpose()
+}
+
+fn expected_matrix(conv: EulerConvention, angles: [f64; 3]) -> DMat3 {
+    let m = |i: usize| notes_matrix(conv.axes[i], angles[i]);
+    if conv.intrinsic {
+        m(0) * m(1) * m(2)
+    } else {
+        m(2) * m(1) * m(0)
+    }
+}
+
+fn middle_angles(conv: EulerConvention, rng: &mut SplitMix64) -> Vec<f64> {
+    let locks = if conv.is_proper() {
+        [0.0, PI]
+    } else {
+        [-FRAC_PI_2, FRAC_PI_2]
+    };
+    let mut out = vec![rng.range(locks[0], locks[1])];
+    for lock in locks {
+        for delta in [1e-3, 1e-6, 1e-9, 1e-12, 0.0] {
+            out.push(if lock > 0.0 {
+                lock - delta
+            } else {
+                lock + delta
+            });
+        }
+    }
+    out
+}
+
+#[test]
+fn from_euler_matches_the_notes_matrices() {
+    let mut rng = SplitMix64::new(30);
+    for conv in EulerConvention::ALL {
+        for _ in 0..200 {
+            let angles = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
+            let got = Rotation::from_euler(conv, angles).unwrap().to_matrix();
+            assert!(
+                matrix_error(got, expected_matrix(conv, angles)) < 8.0 * EPS,
+                "{conv}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sweep_round_trips_within_4_and_12_eps() {
+    let mut rng = SplitMix64::new(31);
+    let (mut worst_q, mut worst_m) = (0.0_f64, 0.0_f64);
+    for conv in EulerConvention::ALL {
+        for _ in 0..400 {
+            for middle in middle_angles(conv, &mut rng) {
+                let angles = [rng.range(-PI, PI), middle, rng.range(-PI, PI)];
+                let q = Rotation::from_euler(conv, angles).unwrap();
+                let e = q.to_euler(conv);
+                let [a, b, c] = e.angles;
+                assert!(a > -PI && a <= PI && c > -PI && c <= PI);
+                let range = if conv.is_proper() {
+                    0.0..=PI
+                } else {
+                    -FRAC_PI_2..=FRAC_PI_2
+                };
+                assert!(range.contains(&b), "{conv}: {b}");
+                let back = Rotation::from_euler(conv, e.angles).unwrap();
+                worst_q = worst_q.max(quat_error(q.quat(), back.quat()) / EPS);
+                let m = q.to_matrix();
+                let via = Rotation::from_matrix(m).unwrap().to_euler(conv).angles;
+                worst_m = worst_m.max(
+                    matrix_error(m, Rotation::from_euler(conv, via).unwrap().to_matrix()) / EPS,
+                );
+            }
+        }
+    }
+    assert!(worst_q <= 4.0, "quaternion round trip {worst_q} eps");
+    assert!(worst_m <= 12.0, "matrix round trip {worst_m} eps");
+}
+
+#[test]
+fn margin_is_accurate_near_lock() {
+    for conv in EulerConvention::ALL {
+        let locks = if conv.is_proper() {
+            [0.0, PI]
+        } else {
+            [-FRAC_PI_2, FRAC_PI_2]
+        };
+        for lock in locks {
+            for delta in [1e-3, 1e-6, 1e-9] {
+                let middle = if lock > 0.0 {
+                    lock - delta
+                } else {
+                    lock + delta
+                };
+                let e = Rotation::from_euler(conv, [0.3, middle, -1.2])
+                    .unwrap()
+                    .to_euler(conv);
+                // The middle angle itself is only representable to ~1e-16 absolute.
+                assert!(
+                    (e.gimbal.margin - delta).abs() < 1e-15,
+                    "{conv} {lock} {delta}: {}",
+                    e.gimbal.margin
+                );
+                assert!(!e.gimbal.locked);
+            }
+        }
+    }
+}
+
+#[test]
+fn identity_and_axis_turns() {
+    for conv in EulerConvention::ALL {
+        let e = Rotation::IDENTITY.to_euler(conv);
+        let back = Rotation::from_euler(conv, e.angles).unwrap();
+        assert!(back.approx_eq(&Rotation::IDENTITY, 4.0 * EPS), "{conv}");
+        for axis in [DVec3::X, DVec3::Y, DVec3::Z] {
+            for angle in [PI, -FRAC_PI_2, 1e-10] {
+                let r = Rotation::from_axis_angle(axis, angle).unwrap();
+                let back = Rotation::from_euler(conv, r.to_euler(conv).angles).unwrap();
+                assert!(back.approx_eq(&r, 4.0 * EPS), "{conv} {axis} {angle}");
+            }
+        }
+    }
+}

@@ -1,4 +1,4 @@
-//! Cross-check against SciPy's `Rotation` (answers stored in
+//! Cross-check against `SciPy`'s `Rotation` (answers stored in
 //! `tests/data/scipy_reference.json` by `scripts/scipy_reference.py`; this
 //! test never runs Python).
 #![allow(clippy::unwrap_used, reason = "tests: a panic is the failure report")]

@@ -1,0 +1,536 @@
+//! The wgpu side of the scene: pipelines (created once), the offscreen MSAA + depth targets
+//! (recreated on resize), per-frame buffers, and the blit into egui's render pass.
+//!
+//! Only wgpu here (through eframe's re-export); egui types stay in the bridge.
+//!
+//! Why offscreen: egui's own render pass has no MSAA on the web and no depth attachment (the app
+//! uses `depth_buffer: 0`, kittest has none), so the 3D scene is drawn into our own 4× MSAA colour
+//! and depth textures, resolved, and then copied into egui's pass by a tiny blit pipeline.
+
+use eframe::egui_wgpu::wgpu;
+use glam::{Mat4, Vec3};
+
+use super::content::{BACKGROUND_SRGB, SceneGeometry};
+use super::mesh::{Mesh, Vertex};
+use super::obj::linear_from_srgb;
+
+/// Colour format of the offscreen scene: sRGB, so shading happens in linear space and the
+/// hardware encodes on write and decodes on read.
+const SCENE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// Depth format of the offscreen scene (guaranteed to support 4× MSAA everywhere, WebGL2 too).
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
+/// Requested MSAA sample count (falls back to 1 if the adapter cannot do it).
+const MSAA_SAMPLES: u32 = 4;
+
+/// Per-frame uniforms; layout matches `Uniforms` in `scene.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct Uniforms {
+    view_proj: [[f32; 4]; 4],
+    eye: [f32; 4],
+    light_dir: [f32; 4],
+}
+
+/// Everything one frame needs from the CPU side: plain data.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameInput<'a> {
+    /// Clip from world.
+    pub view_proj: Mat4,
+    /// Camera position (world).
+    pub eye: Vec3,
+    /// Meshes to draw.
+    pub geometry: &'a SceneGeometry,
+}
+
+/// A vertex + index buffer pair that grows when a frame needs more room.
+struct MeshBuffers {
+    label: &'static str,
+    vertices: Option<wgpu::Buffer>,
+    indices: Option<wgpu::Buffer>,
+    index_count: u32,
+}
+
+impl MeshBuffers {
+    const fn new(label: &'static str) -> Self {
+        Self {
+            label,
+            vertices: None,
+            indices: None,
+            index_count: 0,
+        }
+    }
+
+    fn ensure(
+        device: &wgpu::Device,
+        slot: &mut Option<wgpu::Buffer>,
+        label: &str,
+        bytes: u64,
+        usage: wgpu::BufferUsages,
+    ) {
+        if slot.as_ref().is_none_or(|b| b.size() < bytes) {
+            *slot = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: bytes.next_power_of_two().max(4096),
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+    }
+
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
+        self.index_count = 0;
+        if mesh.is_empty() {
+            return;
+        }
+        let vertex_bytes: &[u8] = bytemuck::cast_slice(&mesh.vertices);
+        let index_bytes: &[u8] = bytemuck::cast_slice(&mesh.indices);
+        Self::ensure(
+            device,
+            &mut self.vertices,
+            self.label,
+            vertex_bytes.len() as u64,
+            wgpu::BufferUsages::VERTEX,
+        );
+        Self::ensure(
+            device,
+            &mut self.indices,
+            self.label,
+            index_bytes.len() as u64,
+            wgpu::BufferUsages::INDEX,
+        );
+        if let (Some(vb), Some(ib)) = (&self.vertices, &self.indices) {
+            queue.write_buffer(vb, 0, vertex_bytes);
+            queue.write_buffer(ib, 0, index_bytes);
+            self.index_count = mesh.indices.len() as u32;
+        }
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        if let (Some(vb), Some(ib), true) = (&self.vertices, &self.indices, self.index_count > 0) {
+            pass.set_vertex_buffer(0, vb.slice(..));
+            pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..self.index_count, 0, 0..1);
+        }
+    }
+}
+
+/// The size-dependent offscreen textures.
+struct Targets {
+    size: [u32; 2],
+    /// Multisampled colour, `None` when rendering single-sampled straight into `resolved`.
+    msaa_view: Option<wgpu::TextureView>,
+    resolved_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    blit_bind_group: wgpu::BindGroup,
+}
+
+/// The scene renderer, stored once in `egui_wgpu`'s `CallbackResources`.
+pub struct SceneRenderer {
+    sample_count: u32,
+    opaque_pipeline: wgpu::RenderPipeline,
+    translucent_pipeline: wgpu::RenderPipeline,
+    ghost_depth_pipeline: wgpu::RenderPipeline,
+    blit_pipeline: wgpu::RenderPipeline,
+    blit_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    uniform_buffer: wgpu::Buffer,
+    uniform_bind_group: wgpu::BindGroup,
+    opaque: MeshBuffers,
+    translucent: MeshBuffers,
+    ghost: MeshBuffers,
+    targets: Option<Targets>,
+}
+
+fn supports_msaa(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, samples: u32) -> bool {
+    adapter
+        .get_texture_format_features(format)
+        .flags
+        .sample_count_supported(samples)
+}
+
+struct ScenePipelineDesc<'a> {
+    label: &'a str,
+    blend: Option<wgpu::BlendState>,
+    write_mask: wgpu::ColorWrites,
+    depth_write: bool,
+    depth_compare: wgpu::CompareFunction,
+}
+
+impl SceneRenderer {
+    /// Creates the pipelines and fixed resources. `target_format` is egui's output format.
+    #[must_use]
+    pub fn new(
+        device: &wgpu::Device,
+        adapter: &wgpu::Adapter,
+        target_format: wgpu::TextureFormat,
+    ) -> Self {
+        let sample_count = if supports_msaa(adapter, SCENE_FORMAT, MSAA_SAMPLES)
+            && supports_msaa(adapter, DEPTH_FORMAT, MSAA_SAMPLES)
+        {
+            MSAA_SAMPLES
+        } else {
+            log::warn!(
+                "scene: no {MSAA_SAMPLES}x MSAA for {SCENE_FORMAT:?}/{DEPTH_FORMAT:?}; rendering without"
+            );
+            1
+        };
+
+        let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("rotlab scene"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
+        });
+        let (uniform_layout, uniform_buffer, uniform_bind_group) = create_uniforms(device);
+        let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("rotlab scene"),
+            bind_group_layouts: &[Some(&uniform_layout)],
+            immediate_size: 0,
+        });
+
+        let make_scene_pipeline = |d: &ScenePipelineDesc<'_>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(d.label),
+                layout: Some(&scene_layout),
+                vertex: wgpu::VertexState {
+                    module: &scene_shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: size_of::<Vertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    // Two-sided lighting in the shader; thin parts (wings, fin, grid) need both faces.
+                    cull_mode: None,
+                    ..wgpu::PrimitiveState::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(d.depth_write),
+                    depth_compare: Some(d.depth_compare),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: wgpu::MultisampleState { count: sample_count, mask: !0, alpha_to_coverage_enabled: false },
+                fragment: Some(wgpu::FragmentState {
+                    module: &scene_shader,
+                    entry_point: Some("fs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: SCENE_FORMAT,
+                        blend: d.blend,
+                        write_mask: d.write_mask,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let opaque_pipeline = make_scene_pipeline(&ScenePipelineDesc {
+            label: "rotlab scene opaque",
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+            depth_write: true,
+            depth_compare: wgpu::CompareFunction::Less,
+        });
+        let translucent_pipeline = make_scene_pipeline(&ScenePipelineDesc {
+            label: "rotlab scene translucent",
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            write_mask: wgpu::ColorWrites::ALL,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::LessEqual,
+        });
+        // The ghost first writes only depth, so its colour pass blends just its front layer.
+        let ghost_depth_pipeline = make_scene_pipeline(&ScenePipelineDesc {
+            label: "rotlab scene ghost depth",
+            blend: None,
+            write_mask: wgpu::ColorWrites::empty(),
+            depth_write: true,
+            depth_compare: wgpu::CompareFunction::Less,
+        });
+
+        let (blit_pipeline, blit_layout, sampler) = create_blit(device, target_format);
+
+        Self {
+            sample_count,
+            opaque_pipeline,
+            translucent_pipeline,
+            ghost_depth_pipeline,
+            blit_pipeline,
+            blit_layout,
+            sampler,
+            uniform_buffer,
+            uniform_bind_group,
+            opaque: MeshBuffers::new("rotlab scene opaque"),
+            translucent: MeshBuffers::new("rotlab scene translucent"),
+            ghost: MeshBuffers::new("rotlab scene ghost"),
+            targets: None,
+        }
+    }
+
+    fn ensure_targets(&mut self, device: &wgpu::Device, size: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size == size) {
+            return;
+        }
+        let extent = wgpu::Extent3d {
+            width: size[0],
+            height: size[1],
+            depth_or_array_layers: 1,
+        };
+        let texture = |label: &str, format, samples, usage| {
+            device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+                .create_view(&wgpu::TextureViewDescriptor::default())
+        };
+        let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        let msaa_view = (self.sample_count > 1).then(|| {
+            texture(
+                "rotlab scene msaa colour",
+                SCENE_FORMAT,
+                self.sample_count,
+                attachment,
+            )
+        });
+        let resolved_view = texture(
+            "rotlab scene colour",
+            SCENE_FORMAT,
+            1,
+            attachment | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let depth_view = texture(
+            "rotlab scene depth",
+            DEPTH_FORMAT,
+            self.sample_count,
+            attachment,
+        );
+        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("rotlab scene blit"),
+            layout: &self.blit_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&resolved_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::Sampler(&self.sampler),
+                },
+            ],
+        });
+        self.targets = Some(Targets {
+            size,
+            msaa_view,
+            resolved_view,
+            depth_view,
+            blit_bind_group,
+        });
+    }
+
+    /// Renders the frame into the offscreen targets (sized `size_px`), recording into `encoder`.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        size_px: [u32; 2],
+        frame: &FrameInput<'_>,
+    ) {
+        let max = device.limits().max_texture_dimension_2d;
+        let size = size_px.map(|s| s.min(max));
+        if size.contains(&0) {
+            self.targets = None;
+            return;
+        }
+        self.ensure_targets(device, size);
+
+        // Key light from above-right of the viewer, so faces turned to the class are lit.
+        let to_eye = frame.eye.normalize_or(Vec3::Z);
+        let right = Vec3::Z.cross(to_eye).normalize_or(Vec3::X);
+        let light = (to_eye + 0.6 * Vec3::Z + 0.35 * right).normalize();
+        let uniforms = Uniforms {
+            view_proj: frame.view_proj.to_cols_array_2d(),
+            eye: frame.eye.extend(1.0).to_array(),
+            light_dir: light.extend(0.0).to_array(),
+        };
+        queue.write_buffer(&self.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
+        self.opaque.upload(device, queue, &frame.geometry.opaque);
+        self.translucent
+            .upload(device, queue, &frame.geometry.translucent);
+        self.ghost.upload(device, queue, &frame.geometry.ghost);
+
+        let Some(targets) = &self.targets else { return };
+        let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));
+        let (view, resolve_target, store) = match &targets.msaa_view {
+            Some(msaa) => (msaa, Some(&targets.resolved_view), wgpu::StoreOp::Discard),
+            None => (&targets.resolved_view, None, wgpu::StoreOp::Store),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("rotlab scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                    store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &self.uniform_bind_group, &[]);
+        pass.set_pipeline(&self.opaque_pipeline);
+        self.opaque.draw(&mut pass);
+        pass.set_pipeline(&self.translucent_pipeline);
+        self.translucent.draw(&mut pass);
+        pass.set_pipeline(&self.ghost_depth_pipeline);
+        self.ghost.draw(&mut pass);
+        pass.set_pipeline(&self.translucent_pipeline);
+        self.ghost.draw(&mut pass);
+    }
+
+    /// Copies the resolved scene into egui's pass (whose viewport egui set to the callback rect).
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
+        let Some(targets) = &self.targets else { return };
+        pass.set_pipeline(&self.blit_pipeline);
+        pass.set_bind_group(0, &targets.blit_bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
+
+/// The pipeline that copies the resolved scene into egui's pass, its bind group layout and sampler.
+fn create_blit(
+    device: &wgpu::Device,
+    target_format: wgpu::TextureFormat,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout, wgpu::Sampler) {
+    let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("rotlab scene blit"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+    });
+
+    let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("rotlab scene blit"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ],
+    });
+    let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("rotlab scene blit"),
+        bind_group_layouts: &[Some(&blit_layout)],
+        immediate_size: 0,
+    });
+    let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("rotlab scene blit"),
+        layout: Some(&blit_pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &blit_shader,
+            entry_point: Some("vs_blit"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        // Assumption: egui's render pass has no depth attachment (eframe `depth_buffer: 0`, the
+        // app's setting on web and native; kittest has none). A depth buffer there would need a
+        // matching `DepthStencilState` here.
+        depth_stencil: None,
+        // Assumption: egui's pass is single-sampled (eframe `multisampling: 0`, the default).
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &blit_shader,
+            // egui prefers (and on the web always gets) a non-sRGB target and then expects
+            // gamma-encoded colours; an sRGB target expects linear ones.
+            entry_point: Some(if target_format.is_srgb() {
+                "fs_blit_linear"
+            } else {
+                "fs_blit_gamma"
+            }),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: target_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    // The resolved texture has exactly the viewport's pixel size, so nearest sampling at
+    // pixel centres copies texels one to one.
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("rotlab scene blit"),
+        mag_filter: wgpu::FilterMode::Nearest,
+        min_filter: wgpu::FilterMode::Nearest,
+        ..wgpu::SamplerDescriptor::default()
+    });
+
+    (blit_pipeline, blit_layout, sampler)
+}
+
+/// The uniform buffer of [`Uniforms`], its bind group layout and bind group.
+fn create_uniforms(
+    device: &wgpu::Device,
+) -> (wgpu::BindGroupLayout, wgpu::Buffer, wgpu::BindGroup) {
+    let uniform_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("rotlab scene uniforms"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(size_of::<Uniforms>() as u64),
+            },
+            count: None,
+        }],
+    });
+    let uniform_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("rotlab scene uniforms"),
+        size: size_of::<Uniforms>() as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("rotlab scene uniforms"),
+        layout: &uniform_layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: uniform_buffer.as_entire_binding(),
+        }],
+    });
+    (uniform_layout, uniform_buffer, uniform_bind_group)
+}

@@ -1,0 +1,189 @@
+//! The 3D scene: a wgpu renderer drawn through an `egui_wgpu` paint callback.
+//!
+//! Contract with the rest of the app (owned by the scene module):
+//! - [`init`] creates the GPU resources once and stores them in `egui_wgpu`'s `CallbackResources`.
+//! - [`SceneDesc`] is plain data derived from the app state each frame.
+//! - [`show`] allocates the available rect, handles orbit input on it and adds the paint callback.
+//!
+//! World frame: right-handed, z up; the camera orbits the origin. The scene is rendered offscreen
+//! with 4× MSAA and depth, then copied into egui's pass (see `gpu.rs`); text labels are painted
+//! by egui on top, projected with the same camera matrices.
+//!
+//! Layout: `content` (what is drawn, pure), `mesh` (shapes), `obj` (model reader), `camera`
+//! (orbit maths), `gpu` (wgpu only), `bridge` (the `egui_wgpu` callback).
+
+mod bridge;
+mod camera;
+mod content;
+mod gpu;
+mod mesh;
+mod obj;
+
+use std::sync::Arc;
+
+use eframe::egui_wgpu;
+use rotlab_core::{DVec3, EulerConvention, Rotation};
+
+/// The aircraft model (body frame: x forward, y left wing, z up), see `assets/aircraft.obj`.
+const AIRCRAFT_OBJ: &str = include_str!("../../../../assets/aircraft.obj");
+/// Its materials (sRGB `Kd` colours).
+const AIRCRAFT_MTL: &str = include_str!("../../../../assets/aircraft.mtl");
+
+/// Colours of the three Euler angles' gimbal rings, by angle index (α, β, γ), as **sRGB** components
+/// in 0..1 (`#e8575a`, `#5cb85c`, `#4a90d9`), so a panel can colour its sliders the same:
+/// `egui::Rgba::from_srgba_unmultiplied` or `Color32::from_rgb((c * 255.0) as u8, ..)`.
+pub const ANGLE_COLORS: [[f32; 3]; 3] = [
+    [232.0 / 255.0, 87.0 / 255.0, 90.0 / 255.0],
+    [92.0 / 255.0, 184.0 / 255.0, 92.0 / 255.0],
+    [74.0 / 255.0, 144.0 / 255.0, 217.0 / 255.0],
+];
+
+/// Everything the scene needs to draw one frame. Plain data, derived from the app state.
+#[derive(Clone, Debug)]
+pub struct SceneDesc {
+    /// Orientation of the body (active rotation, body to world).
+    pub world_from_body: Rotation,
+    /// The Euler convention the gimbal rings are built for.
+    pub convention: EulerConvention,
+    /// The Euler angles shown in the panel (radians), possibly the user's own numbers mid-drag.
+    pub euler_angles: [f64; 3],
+    /// Radians from the nearest gimbal lock (from the core's gimbal report).
+    pub gimbal_margin: f64,
+    /// Draw the gimbal rings.
+    pub show_gimbal: bool,
+    /// Draw the rotation axis and the arc of the rotation angle.
+    pub show_axis_angle: bool,
+    /// Draw a faint ghost of the unrotated body.
+    pub show_ghost: bool,
+    /// An optional probe vector v (world coordinates); the scene draws v, T(v) and the arc between.
+    pub probe: Option<DVec3>,
+}
+
+impl SceneDesc {
+    /// A description with the default overlays (gimbal, axis-angle and ghost shown, no probe);
+    /// the Euler angles and the gimbal margin come from `world_from_body.to_euler(convention)`.
+    #[must_use]
+    pub fn new(world_from_body: Rotation, convention: EulerConvention) -> Self {
+        let euler = world_from_body.to_euler(convention);
+        Self {
+            world_from_body,
+            convention,
+            euler_angles: euler.angles,
+            gimbal_margin: euler.gimbal.margin,
+            show_gimbal: true,
+            show_axis_angle: true,
+            show_ghost: true,
+            probe: None,
+        }
+    }
+}
+
+/// Orbit camera around the origin. Angles in radians.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OrbitCamera {
+    /// Rotation about the world z axis (z is up).
+    pub yaw: f32,
+    /// Elevation above the x-y plane.
+    pub pitch: f32,
+    /// Distance from the origin.
+    pub distance: f32,
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        Self {
+            yaw: 0.6,
+            pitch: 0.45,
+            distance: 7.5,
+        }
+    }
+}
+
+/// Creates the GPU resources once (a second call does nothing).
+pub fn init(render_state: &egui_wgpu::RenderState) {
+    bridge::init(render_state);
+}
+
+/// Radians of orbit per point of drag.
+const ORBIT_SENSITIVITY: f32 = 0.008;
+/// Zoom factor per point of (smooth) scroll.
+const SCROLL_ZOOM: f32 = 0.0015;
+/// Size of the axis labels (points).
+const LABEL_SIZE: f32 = 20.0;
+
+/// Shows the scene in the remaining space of `ui`, with orbit input, and returns the response.
+///
+/// Drag orbits, the wheel or a pinch zooms, a double-click resets the camera. Nothing here asks
+/// for a repaint: egui repaints on input, and an idle scene is not redrawn.
+pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> egui::Response {
+    let rect = ui.available_rect_before_wrap();
+    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D scene"));
+
+    if response.double_clicked() {
+        *camera = OrbitCamera::default();
+    } else if response.dragged() {
+        let drag = response.drag_delta();
+        camera.orbit(drag.x, drag.y, ORBIT_SENSITIVITY);
+    }
+    if response.hovered() {
+        let (pinch, scroll) = ui.input(|i| (i.zoom_delta(), i.smooth_scroll_delta.y));
+        if (pinch - 1.0).abs() > f32::EPSILON || scroll.abs() > f32::EPSILON {
+            camera.zoom(pinch * (scroll * SCROLL_ZOOM).exp());
+        }
+    }
+
+    let (geometry, labels) = content::build(desc);
+    let painter = ui.painter_at(rect);
+    painter.add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        bridge::SceneCallback {
+            rect,
+            geometry: Arc::new(geometry),
+            camera: camera.clone(),
+        },
+    ));
+    paint_labels(&painter, rect, camera, &labels);
+
+    if response.hovered() {
+        ui.ctx().set_cursor_icon(if response.dragged() {
+            egui::CursorIcon::Grabbing
+        } else {
+            egui::CursorIcon::Grab
+        });
+    }
+    response
+}
+
+/// Paints the axis letters over the scene, at the projected arrow tips.
+fn paint_labels(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    camera: &OrbitCamera,
+    labels: &[content::Label],
+) {
+    let matrices = camera.matrices(rect.aspect_ratio());
+    let font = egui::FontId::proportional(LABEL_SIZE);
+    for label in labels {
+        let Some(uv) = matrices.project(label.world) else {
+            continue;
+        };
+        let pos = rect.min + egui::vec2(uv.x * rect.width(), uv.y * rect.height());
+        let [r, g, b] = [16, 8, 0].map(|shift| (label.color >> shift) as u8);
+        let shadow = egui::Color32::from_black_alpha(200);
+        painter.text(
+            pos + egui::vec2(1.0, 1.0),
+            egui::Align2::CENTER_CENTER,
+            &label.text,
+            font.clone(),
+            shadow,
+        );
+        painter.text(
+            pos,
+            egui::Align2::CENTER_CENTER,
+            &label.text,
+            font.clone(),
+            egui::Color32::from_rgb(r, g, b),
+        );
+    }
+}

@@ -1,0 +1,56 @@
+// Scene shading: Lambert key light + hemisphere ambient + a soft rim, two-sided.
+// Outputs linear colour; the offscreen target is sRGB, so the hardware encodes it.
+
+struct Uniforms {
+    view_proj: mat4x4<f32>,
+    // xyz: camera position (world).
+    eye: vec4<f32>,
+    // xyz: unit direction towards the key light (world).
+    light_dir: vec4<f32>,
+};
+
+@group(0) @binding(0) var<uniform> u: Uniforms;
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) color: vec4<f32>,
+};
+
+@vertex
+fn vs_main(v: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = u.view_proj * vec4<f32>(v.position, 1.0);
+    out.world = v.position;
+    out.normal = v.normal;
+    out.color = v.color;
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    let len = length(in.normal);
+    // A zero normal marks unlit geometry (grid lines, sectors).
+    if len < 0.5 {
+        return in.color;
+    }
+    let view = normalize(u.eye.xyz - in.world);
+    var n = in.normal / len;
+    if dot(n, view) < 0.0 {
+        n = -n;
+    }
+    let key = max(dot(n, u.light_dir.xyz), 0.0);
+    let sky = vec3<f32>(0.30, 0.32, 0.36);
+    let ground = vec3<f32>(0.10, 0.09, 0.085);
+    let ambient = mix(ground, sky, 0.5 + 0.5 * n.z);
+    let rim = pow(1.0 - max(dot(n, view), 0.0), 3.0) * 0.18;
+    let rgb = in.color.rgb * (ambient + 0.85 * key) + vec3<f32>(rim);
+    return vec4<f32>(rgb, in.color.a);
+}

@@ -7,8 +7,9 @@ use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_set
 use rotlab_app::scene::{self, OrbitCamera, SceneDesc};
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
-/// Renders `desc` in a 640×480 harness whose wgpu device is the one `scene::init` saw.
-fn render(name: &str, desc: SceneDesc) {
+/// A harness of `size` points at `pixels_per_point` showing `desc`, on a wgpu device that
+/// `scene::init` has seen.
+fn harness(desc: SceneDesc, size: [f32; 2], pixels_per_point: f32) -> Harness<'static> {
     let render_state = create_render_state(
         default_wgpu_setup(),
         eframe::egui_wgpu::RendererOptions::PREDICTABLE,
@@ -16,13 +17,33 @@ fn render(name: &str, desc: SceneDesc) {
     scene::init(&render_state);
     let mut camera = OrbitCamera::default();
     let mut harness = Harness::builder()
-        .with_size([640.0, 480.0])
+        .with_size(size)
+        .with_pixels_per_point(pixels_per_point)
         .renderer(WgpuTestRenderer::from_render_state(render_state))
         .build_ui(move |ui| {
             scene::show(ui, &mut camera, &desc);
         });
     harness.run();
-    harness.snapshot(name);
+    harness
+}
+
+/// Renders `desc` at 640×480 and compares it with `tests/snapshots/{name}.png`.
+fn render(name: &str, desc: SceneDesc) {
+    harness(desc, [640.0, 480.0], 1.0).snapshot(name);
+}
+
+/// The scene's background colour (sRGB bytes) as it arrives on screen.
+const BACKGROUND: [u8; 3] = [27, 29, 33];
+
+/// The margin (pixels at 1 point per pixel) of the harness's root ui.
+const MARGIN: u32 = 8;
+
+fn is_background(pixel: [u8; 4]) -> bool {
+    pixel[..3]
+        .iter()
+        .zip(BACKGROUND)
+        .all(|(&a, b)| a.abs_diff(b) <= 2)
+        && pixel[3] == 255
 }
 
 fn notes_xyz(degrees: [f64; 3]) -> SceneDesc {
@@ -57,4 +78,58 @@ fn scene_probe() {
     desc.show_gimbal = false;
     desc.probe = Some(DVec3::new(1.6, 0.4, 0.9));
     render("scene_probe", desc);
+}
+
+#[test]
+fn scene_hidpi() {
+    // 320×240 points at 2 pixels per point: the offscreen targets must be 640×480 physical pixels,
+    // so the snapshot is as sharp as `scene_generic` (labels twice as large).
+    let mut harness = harness(notes_xyz([30.0, -20.0, 50.0]), [320.0, 240.0], 2.0);
+    harness.snapshot("scene_hidpi");
+}
+
+#[test]
+fn scene_resize_covers_the_new_rect() {
+    let mut harness = harness(notes_xyz([30.0, -20.0, 50.0]), [400.0, 300.0], 1.0);
+    for size in [[400.0, 300.0], [520.0, 260.0], [300.0, 420.0]] {
+        harness.set_size(size.into());
+        harness.run();
+        let image = harness.render().expect("rendered");
+        let (w, h) = (image.width(), image.height());
+        // The harness's root ui has an 8-point margin: the scene must fill exactly the rest.
+        let (lo, hi_x, hi_y) = (MARGIN, w - 1 - MARGIN, h - 1 - MARGIN);
+        for (x, y) in [(lo, lo), (hi_x, lo), (lo, hi_y), (hi_x, hi_y)] {
+            let pixel = image.get_pixel(x, y).0;
+            assert!(
+                is_background(pixel),
+                "({x}, {y}) is {pixel:?}, not the scene background"
+            );
+            let outside_x = if x == lo { lo - 2 } else { hi_x + 2 };
+            let outside = image.get_pixel(outside_x, y).0;
+            assert!(
+                !is_background(outside),
+                "the scene spills out of its rect at y = {y}"
+            );
+        }
+    }
+}
+
+#[test]
+fn scene_intrinsic_zyx() {
+    // Yaw, pitch, roll of an aircraft: intrinsic Z-Y-X, outer ring α about z.
+    let convention = EulerConvention::parse("ZYX").expect("a convention");
+    let radians = [40.0_f64, 25.0, -30.0].map(f64::to_radians);
+    let rotation = Rotation::from_euler(convention, radians).expect("finite angles");
+    render("scene_intrinsic_zyx", SceneDesc::new(rotation, convention));
+}
+
+#[test]
+fn scene_proper_zxz_near_lock() {
+    // Proper Euler z-x-z with β = 5°: 5° from the lock at β = 0, so the warning is half on.
+    let convention = EulerConvention::parse("zxz").expect("a convention");
+    let radians = [30.0_f64, 5.0, 40.0].map(f64::to_radians);
+    let rotation = Rotation::from_euler(convention, radians).expect("finite angles");
+    let mut desc = SceneDesc::new(rotation, convention);
+    desc.euler_angles = radians;
+    render("scene_proper_zxz_near_lock", desc);
 }

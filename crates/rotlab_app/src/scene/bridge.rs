@@ -40,6 +40,10 @@ pub struct SceneCallback {
     pub geometry: Arc<SceneGeometry>,
     /// From where.
     pub camera: OrbitCamera,
+    /// Which scene this is (the widget id), when several are shown.
+    pub view_id: u64,
+    /// egui's cumulative pass number, to drop resources of scenes no longer shown.
+    pub pass_nr: u64,
 }
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
@@ -70,7 +74,15 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             eye: matrices.eye,
             geometry: &self.geometry,
         };
-        renderer.prepare(device, queue, egui_encoder, size, &frame);
+        renderer.prepare(
+            device,
+            queue,
+            egui_encoder,
+            self.view_id,
+            self.pass_nr,
+            size,
+            &frame,
+        );
         Vec::new()
     }
 
@@ -84,6 +96,6 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             warn_missing();
             return;
         };
-        renderer.paint(render_pass);
+        renderer.paint(render_pass, self.view_id);
     }
 }

@@ -7,6 +7,8 @@
 //! uses `depth_buffer: 0`, kittest has none), so the 3D scene is drawn into our own 4× MSAA colour
 //! and depth textures, resolved, and then copied into egui's pass by a tiny blit pipeline.
 
+use std::collections::HashMap;
+
 use eframe::egui_wgpu::wgpu;
 use glam::{Mat4, Vec3};
 
@@ -124,6 +126,22 @@ struct Targets {
     blit_bind_group: wgpu::BindGroup,
 }
 
+/// The per-view state: one per scene shown, so two scenes in one frame do not overwrite each
+/// other's buffers between `prepare` and `paint`.
+struct View {
+    uniform_buffer: wgpu::Buffer,
+    uniform_bind_group: wgpu::BindGroup,
+    opaque: MeshBuffers,
+    translucent: MeshBuffers,
+    ghost: MeshBuffers,
+    targets: Option<Targets>,
+    /// egui pass number of the last `prepare`, to drop views that are no longer shown.
+    last_pass: u64,
+}
+
+/// A view not prepared for this many egui passes is dropped with its textures.
+const STALE_PASSES: u64 = 120;
+
 /// The scene renderer, stored once in `egui_wgpu`'s `CallbackResources`.
 pub struct SceneRenderer {
     sample_count: u32,
@@ -131,14 +149,10 @@ pub struct SceneRenderer {
     translucent_pipeline: wgpu::RenderPipeline,
     ghost_depth_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
+    uniform_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
-    uniform_buffer: wgpu::Buffer,
-    uniform_bind_group: wgpu::BindGroup,
-    opaque: MeshBuffers,
-    translucent: MeshBuffers,
-    ghost: MeshBuffers,
-    targets: Option<Targets>,
+    views: HashMap<u64, View>,
 }
 
 fn supports_msaa(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, samples: u32) -> bool {
@@ -179,7 +193,7 @@ impl SceneRenderer {
             label: Some("rotlab scene"),
             source: wgpu::ShaderSource::Wgsl(include_str!("scene.wgsl").into()),
         });
-        let (uniform_layout, uniform_buffer, uniform_bind_group) = create_uniforms(device);
+        let uniform_layout = create_uniform_layout(device);
         let scene_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("rotlab scene"),
             bind_group_layouts: &[Some(&uniform_layout)],
@@ -259,21 +273,14 @@ impl SceneRenderer {
             translucent_pipeline,
             ghost_depth_pipeline,
             blit_pipeline,
+            uniform_layout,
             blit_layout,
             sampler,
-            uniform_buffer,
-            uniform_bind_group,
-            opaque: MeshBuffers::new("rotlab scene opaque"),
-            translucent: MeshBuffers::new("rotlab scene translucent"),
-            ghost: MeshBuffers::new("rotlab scene ghost"),
-            targets: None,
+            views: HashMap::new(),
         }
     }
 
-    fn ensure_targets(&mut self, device: &wgpu::Device, size: [u32; 2]) {
-        if self.targets.as_ref().is_some_and(|t| t.size == size) {
-            return;
-        }
+    fn create_targets(&self, device: &wgpu::Device, size: [u32; 2]) -> Targets {
         let extent = wgpu::Extent3d {
             width: size[0],
             height: size[1],
@@ -328,31 +335,82 @@ impl SceneRenderer {
                 },
             ],
         });
-        self.targets = Some(Targets {
+        Targets {
             size,
             msaa_view,
             resolved_view,
             depth_view,
             blit_bind_group,
-        });
+        }
     }
 
-    /// Renders the frame into the offscreen targets (sized `size_px`), recording into `encoder`.
+    fn create_view(&self, device: &wgpu::Device) -> View {
+        let uniform_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("rotlab scene uniforms"),
+            size: size_of::<Uniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("rotlab scene uniforms"),
+            layout: &self.uniform_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform_buffer.as_entire_binding(),
+            }],
+        });
+        View {
+            uniform_buffer,
+            uniform_bind_group,
+            opaque: MeshBuffers::new("rotlab scene opaque"),
+            translucent: MeshBuffers::new("rotlab scene translucent"),
+            ghost: MeshBuffers::new("rotlab scene ghost"),
+            targets: None,
+            last_pass: 0,
+        }
+    }
+
+    /// Renders view `view_id` (egui pass `pass_nr`) into its offscreen targets of `size_px`,
+    /// recording into `encoder`.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the parts of one prepare call, all needed"
+    )]
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
+        view_id: u64,
+        pass_nr: u64,
         size_px: [u32; 2],
         frame: &FrameInput<'_>,
     ) {
+        self.views
+            .retain(|_, v| pass_nr.saturating_sub(v.last_pass) < STALE_PASSES);
+        if !self.views.contains_key(&view_id) {
+            let view = self.create_view(device);
+            self.views.insert(view_id, view);
+        }
         let max = device.limits().max_texture_dimension_2d;
         let size = size_px.map(|s| s.min(max));
+        let needs_targets = !size.contains(&0)
+            && self
+                .views
+                .get(&view_id)
+                .is_some_and(|v| v.targets.as_ref().is_none_or(|t| t.size != size));
+        let new_targets = needs_targets.then(|| self.create_targets(device, size));
+        let Some(view) = self.views.get_mut(&view_id) else {
+            return;
+        };
+        view.last_pass = pass_nr;
         if size.contains(&0) {
-            self.targets = None;
+            view.targets = None;
             return;
         }
-        self.ensure_targets(device, size);
+        if let Some(targets) = new_targets {
+            view.targets = Some(targets);
+        }
 
         // Key light from above-right of the viewer, so faces turned to the class are lit.
         let to_eye = frame.eye.normalize_or(Vec3::Z);
@@ -363,22 +421,22 @@ impl SceneRenderer {
             eye: frame.eye.extend(1.0).to_array(),
             light_dir: light.extend(0.0).to_array(),
         };
-        queue.write_buffer(&self.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
-        self.opaque.upload(device, queue, &frame.geometry.opaque);
-        self.translucent
+        queue.write_buffer(&view.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
+        view.opaque.upload(device, queue, &frame.geometry.opaque);
+        view.translucent
             .upload(device, queue, &frame.geometry.translucent);
-        self.ghost.upload(device, queue, &frame.geometry.ghost);
+        view.ghost.upload(device, queue, &frame.geometry.ghost);
 
-        let Some(targets) = &self.targets else { return };
+        let Some(targets) = &view.targets else { return };
         let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));
-        let (view, resolve_target, store) = match &targets.msaa_view {
+        let (color_view, resolve_target, store) = match &targets.msaa_view {
             Some(msaa) => (msaa, Some(&targets.resolved_view), wgpu::StoreOp::Discard),
             None => (&targets.resolved_view, None, wgpu::StoreOp::Store),
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("rotlab scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view,
+                view: color_view,
                 depth_slice: None,
                 resolve_target,
                 ops: wgpu::Operations {
@@ -398,20 +456,24 @@ impl SceneRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &self.uniform_bind_group, &[]);
+        pass.set_bind_group(0, &view.uniform_bind_group, &[]);
         pass.set_pipeline(&self.opaque_pipeline);
-        self.opaque.draw(&mut pass);
+        view.opaque.draw(&mut pass);
+        // Translucent sectors, then the ghost: depth only, then its front layer blended.
         pass.set_pipeline(&self.translucent_pipeline);
-        self.translucent.draw(&mut pass);
+        view.translucent.draw(&mut pass);
         pass.set_pipeline(&self.ghost_depth_pipeline);
-        self.ghost.draw(&mut pass);
+        view.ghost.draw(&mut pass);
         pass.set_pipeline(&self.translucent_pipeline);
-        self.ghost.draw(&mut pass);
+        view.ghost.draw(&mut pass);
     }
 
-    /// Copies the resolved scene into egui's pass (whose viewport egui set to the callback rect).
-    pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
-        let Some(targets) = &self.targets else { return };
+    /// Copies view `view_id`'s resolved scene into egui's pass (whose viewport egui has set to
+    /// the callback rect). Nothing is drawn for an unknown or empty view.
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>, view_id: u64) {
+        let Some(targets) = self.views.get(&view_id).and_then(|v| v.targets.as_ref()) else {
+            return;
+        };
         pass.set_pipeline(&self.blit_pipeline);
         pass.set_bind_group(0, &targets.blit_bind_group, &[]);
         pass.draw(0..3, 0..1);
@@ -501,11 +563,9 @@ fn create_blit(
     (blit_pipeline, blit_layout, sampler)
 }
 
-/// The uniform buffer of [`Uniforms`], its bind group layout and bind group.
-fn create_uniforms(
-    device: &wgpu::Device,
-) -> (wgpu::BindGroupLayout, wgpu::Buffer, wgpu::BindGroup) {
-    let uniform_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+/// The bind group layout of the [`Uniforms`] buffer.
+fn create_uniform_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("rotlab scene uniforms"),
         entries: &[wgpu::BindGroupLayoutEntry {
             binding: 0,
@@ -517,20 +577,5 @@ fn create_uniforms(
             },
             count: None,
         }],
-    });
-    let uniform_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("rotlab scene uniforms"),
-        size: size_of::<Uniforms>() as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("rotlab scene uniforms"),
-        layout: &uniform_layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: uniform_buffer.as_entire_binding(),
-        }],
-    });
-    (uniform_layout, uniform_buffer, uniform_bind_group)
+    })
 }

@@ -141,6 +141,8 @@ pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> eg
             rect,
             geometry: Arc::new(geometry),
             camera: camera.clone(),
+            view_id: response.id.value(),
+            pass_nr: ui.ctx().cumulative_pass_nr(),
         },
     ));
     paint_labels(&painter, rect, camera, &labels);

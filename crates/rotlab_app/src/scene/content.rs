@@ -488,6 +488,33 @@ mod tests {
     }
 
     #[test]
+    fn at_lock_the_outer_and_inner_rings_are_coplanar_for_every_convention() {
+        for convention in EulerConvention::ALL {
+            // The middle angle at its lock: ±90° (Tait-Bryan) or 0 (proper Euler).
+            let beta = if convention.is_proper() {
+                0.0
+            } else {
+                std::f64::consts::FRAC_PI_2
+            };
+            let chain = convention.gimbal_chain([0.4, beta, -0.7]);
+            let (outer, inner) = (spin_axis_world(&chain[0]), spin_axis_world(&chain[2]));
+            assert!(
+                outer.cross(inner).length() < 1e-12,
+                "{convention}: rings not coplanar"
+            );
+            assert!(lost_axis(&chain).dot(outer).abs() < 1e-12);
+            // Away from lock the inner spin axis is not parallel to the outer one.
+            let chain = convention.gimbal_chain([0.4, beta + 0.5, -0.7]);
+            assert!(
+                spin_axis_world(&chain[0])
+                    .cross(spin_axis_world(&chain[2]))
+                    .length()
+                    > 0.4
+            );
+        }
+    }
+
+    #[test]
     fn overlays_follow_the_flags() {
         let mut d = desc([20.0, 30.0, 40.0]);
         let all = build(&d).0;

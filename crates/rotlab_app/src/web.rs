@@ -1,0 +1,115 @@
+//! The web entry point and the JS API behind `window.rotlab` (see `web/rotlab.js` and the README).
+
+use wasm_bindgen::prelude::*;
+
+use crate::app::RotlabApp;
+
+/// The handle the page's loader script holds: starts the app and answers the JS API.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Installs the panic hook and the logger; call [`Self::start`] next.
+    #[wasm_bindgen(constructor)]
+    #[must_use]
+    #[expect(
+        clippy::new_without_default,
+        reason = "wasm-bindgen constructors take no Default"
+    )]
+    pub fn new() -> Self {
+        eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+        Self {
+            runner: eframe::WebRunner::new(),
+        }
+    }
+
+    /// Starts the app on `canvas`. `backend` is "webgpu", "webgl2" or anything else for automatic;
+    /// `fragment` is the initial URL fragment (without `#`).
+    ///
+    /// # Errors
+    /// When no graphics backend can be created (the loader then shows a plain message).
+    pub async fn start(
+        &self,
+        canvas: web_sys::HtmlCanvasElement,
+        backend: String,
+        fragment: String,
+    ) -> Result<(), JsValue> {
+        let mut options = eframe::WebOptions::default();
+        if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut options.wgpu_options.wgpu_setup
+        {
+            use eframe::egui_wgpu::wgpu::Backends;
+            setup.instance_descriptor.backends = match backend.as_str() {
+                "webgpu" => Backends::BROWSER_WEBGPU,
+                "webgl2" => Backends::GL,
+                _ => Backends::BROWSER_WEBGPU | Backends::GL,
+            };
+        }
+        self.runner
+            .start(
+                canvas,
+                options,
+                Box::new(move |cc| Ok(Box::new(RotlabApp::new(cc, Some(&fragment))))),
+            )
+            .await
+    }
+
+    /// Frames drawn so far (0 until the app runs).
+    #[must_use]
+    pub fn frames(&self) -> f64 {
+        self.runner
+            .app_mut::<RotlabApp>()
+            .map_or(0.0, |app| app.frames as f64)
+    }
+
+    /// `rotlab.state()` as JSON, or `None` while the app is not running.
+    #[must_use]
+    pub fn state_json(&self) -> Option<String> {
+        self.runner
+            .app_mut::<RotlabApp>()
+            .map(|app| app.state_json())
+    }
+
+    /// `rotlab.set(fragment)`: `None` on success, else the error message (state unchanged).
+    #[must_use]
+    pub fn set(&self, fragment: &str) -> Option<String> {
+        match self.runner.app_mut::<RotlabApp>() {
+            Some(mut app) => app.set_fragment(fragment).err(),
+            None => Some("rotlab is not running yet (wait for rotlab.ready)".to_owned()),
+        }
+    }
+
+    /// A `hashchange`: applies the fragment and shows any error in the panel.
+    pub fn hash_changed(&self, fragment: &str) {
+        if let Some(mut app) = self.runner.app_mut::<RotlabApp>() {
+            app.message = app
+                .set_fragment(fragment)
+                .err()
+                .map(|e| format!("URL fragment ignored: {e}"));
+        }
+    }
+
+    /// The panic message, if the app has panicked (the loader shows it with a reload link).
+    #[must_use]
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+}
+
+/// Writes the fragment into the address bar without a new history entry or a `hashchange`.
+pub fn write_fragment(fragment: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let wanted = format!("#{fragment}");
+    if window.location().hash().ok().as_deref() == Some(wanted.as_str()) {
+        return;
+    }
+    if let Ok(history) = window.history() {
+        history
+            .replace_state_with_url(&JsValue::NULL, "", Some(&wanted))
+            .ok();
+    }
+}

@@ -1,0 +1,98 @@
+// Shared setup for the browser tests: Debian's Chromium with software WebGL2/WebGPU, a page that
+// fails the test on any console error, and helpers to screenshot and read the canvas.
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const BASE_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const SCREENSHOTS = path.resolve(here, '../../target/screenshots');
+
+const FLAGS = [
+  '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage',
+  // Software rendering: WebGL2 through ANGLE/SwiftShader, WebGPU through SwiftShader's Vulkan.
+  '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader',
+  '--use-webgpu-adapter=swiftshader',
+];
+
+export async function launch() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: FLAGS,
+  });
+}
+
+const openContexts = new Set();
+
+/// Closes every page opened since the last call (use in afterEach: idle pages still cost CPU).
+export async function closeAll() {
+  for (const context of openContexts) await context.close().catch(() => {});
+  openContexts.clear();
+}
+
+/// Opens the page with `?backend=…` and an optional fragment; collects console errors.
+export async function open(browser, { backend = 'webgl2', fragment = '', viewport = { width: 1280, height: 720 } } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  openContexts.add(context);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  page.on('pageerror', (err) => errors.push(String(err)));
+  const url = `${BASE_URL}?backend=${backend}${fragment ? `#${fragment}` : ''}`;
+  const started = Date.now();
+  await page.goto(url);
+  await page.evaluate(() => window.rotlab.ready);
+  const readyMs = Date.now() - started;
+  return { page, context, errors, readyMs };
+}
+
+/// Makes egui repaint (it is reactive) and waits for the frame to be presented.
+export async function settle(page) {
+  await page.mouse.move(5, 5);
+  await page.mouse.move(6, 6);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForTimeout(150);
+}
+
+export async function screenshot(page, name) {
+  fs.mkdirSync(SCREENSHOTS, { recursive: true });
+  const file = path.join(SCREENSHOTS, `${name}.png`);
+  const buffer = await page.screenshot({ path: file });
+  return PNG.sync.read(buffer);
+}
+
+/// Counts pixels in `png` (optionally inside a rect) close to `rgb` (per-channel tolerance).
+export function countColour(png, rgb, { tolerance = 40, rect = null } = {}) {
+  const [x0, y0, x1, y1] = rect || [0, 0, png.width, png.height];
+  let n = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const i = (y * png.width + x) * 4;
+      if (Math.abs(png.data[i] - rgb[0]) <= tolerance && Math.abs(png.data[i + 1] - rgb[1]) <= tolerance
+        && Math.abs(png.data[i + 2] - rgb[2]) <= tolerance) n++;
+    }
+  }
+  return n;
+}
+
+/// Number of distinct colours (quantised) in a rect: a blank canvas has one or two.
+export function distinctColours(png, rect) {
+  const [x0, y0, x1, y1] = rect;
+  const seen = new Set();
+  for (let y = y0; y < y1; y += 2) {
+    for (let x = x0; x < x1; x += 2) {
+      const i = (y * png.width + x) * 4;
+      seen.add(((png.data[i] >> 3) << 10) | ((png.data[i + 1] >> 3) << 5) | (png.data[i + 2] >> 3));
+    }
+  }
+  return seen.size;
+}
+
+export async function webGpuAvailable(page) {
+  return page.evaluate(async () => !!(navigator.gpu && await navigator.gpu.requestAdapter()));
+}

@@ -1,0 +1,94 @@
+// The walking skeleton: the real page renders, the JS API and the URL fragment drive it.
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, open, closeAll, settle, screenshot, countColour, distinctColours, webGpuAvailable } from './harness.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+afterEach(closeAll);
+after(async () => { await browser?.close(); });
+
+const close = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b}`);
+
+test('the page renders the scene on WebGL2 and reports its state', async () => {
+  const { page, errors, readyMs } = await open(browser, { backend: 'webgl2' });
+  console.log(`ready after ${readyMs} ms (webgl2)`);
+  const state = await page.evaluate(() => window.rotlab.state());
+  assert.equal(state.backend, 'webgl2');
+  assert.deepEqual(state.quaternion, [1, 0, 0, 0]);
+  assert.equal(state.euler.seq, 'xyz');
+  await settle(page);
+  const png = await screenshot(page, 'skeleton-webgl2');
+  // The scene (right of the panel) is not blank and shows the body's axis colours.
+  const sceneRect = [400, 0, png.width, png.height];
+  assert.ok(distinctColours(png, sceneRect) > 20, 'scene looks blank');
+  assert.ok(countColour(png, [220, 60, 60], { rect: sceneRect, tolerance: 60 }) > 30, 'no red x axis in the scene');
+  assert.ok(countColour(png, [70, 190, 80], { rect: sceneRect, tolerance: 60 }) > 30, 'no green y axis in the scene');
+  assert.deepEqual(errors, []);
+});
+
+test('rotlab.set(euler=xyz,30,0,0) gives q = (cos 15°, sin 15°, 0, 0)', async () => {
+  const { page, errors } = await open(browser);
+  const err = await page.evaluate(() => window.rotlab.set('euler=xyz,30,0,0'));
+  assert.equal(err, null);
+  const { quaternion, euler, matrix } = await page.evaluate(() => window.rotlab.state());
+  const h = 15 * Math.PI / 180;
+  [Math.cos(h), Math.sin(h), 0, 0].forEach((v, i) => close(quaternion[i], v, 1e-12, `q[${i}]`));
+  close(euler.degrees[0], 30, 1e-9, 'alpha');
+  close(matrix[1][1], Math.cos(2 * h), 1e-12, 'm22');
+  await page.waitForFunction(() => window.location.hash.startsWith('#q='));
+  await settle(page);
+  await screenshot(page, 'skeleton-euler-30');
+  assert.deepEqual(errors, []);
+});
+
+test('#q=… in the URL on load sets the state, and hashchange applies a new one', async () => {
+  const { page, errors } = await open(browser, { fragment: 'q=0,0,0,1' });
+  let state = await page.evaluate(() => window.rotlab.state());
+  assert.deepEqual(state.quaternion, [0, 0, 0, 1]);
+  close(state.axis_angle.degrees, 180, 1e-12, 'angle');
+  await page.evaluate(() => { window.location.hash = 'axis=0,0,1&angle=90'; });
+  await page.waitForFunction(() => Math.abs(window.rotlab.state().axis_angle.degrees - 90) < 1e-9);
+  state = await page.evaluate(() => window.rotlab.state());
+  close(state.quaternion[0], Math.SQRT1_2, 1e-15, 'w');
+  close(state.quaternion[3], Math.SQRT1_2, 1e-15, 'z');
+  assert.deepEqual(errors, []);
+});
+
+test('a bad fragment returns an error and keeps the state', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,10,20,30' });
+  const before = await page.evaluate(() => window.rotlab.state());
+  for (const bad of ['q=1,2,3', 'q=0,0,0,0', 'm=1,0,0,0,1,0,0,0,-1', 'euler=xyz,1,2', 'nonsense', 'q=nan,0,0,0']) {
+    const err = await page.evaluate((f) => window.rotlab.set(f), bad);
+    assert.equal(typeof err, 'string', `${bad} should be rejected`);
+    assert.ok(err.length > 5, `message for ${bad}: ${err}`);
+  }
+  assert.match(await page.evaluate(() => window.rotlab.set('q=1,2,3')), /expected 4 numbers, got 3/);
+  assert.deepEqual(await page.evaluate(() => window.rotlab.state()), before);
+  assert.deepEqual(errors, []);
+});
+
+test('gimbal lock: β near 90° is reported', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,20,89.5,10' });
+  const state = await page.evaluate(() => window.rotlab.state());
+  assert.equal(state.gimbal_lock.locked, true);
+  close(state.gimbal_lock.margin_degrees, 0.5, 1e-6, 'margin');
+  await settle(page);
+  await screenshot(page, 'skeleton-gimbal-lock');
+  assert.deepEqual(errors, []);
+});
+
+test('WebGPU renders too, where the browser offers it', async (t) => {
+  const probe = await open(browser, { backend: 'webgl2' });
+  const available = await webGpuAvailable(probe.page);
+  await probe.context.close();
+  if (!available) { t.skip('this Chromium offers no WebGPU adapter'); return; }
+  const { page, errors, readyMs } = await open(browser, { backend: 'webgpu', fragment: 'euler=xyz,30,20,10' });
+  console.log(`ready after ${readyMs} ms (webgpu)`);
+  const state = await page.evaluate(() => window.rotlab.state());
+  assert.equal(state.backend, 'webgpu');
+  await settle(page);
+  const png = await screenshot(page, 'skeleton-webgpu');
+  assert.ok(distinctColours(png, [400, 0, png.width, png.height]) > 20, 'scene looks blank');
+  assert.deepEqual(errors, []);
+});

@@ -389,8 +389,10 @@ pub(crate) fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
             v[k] * sign - v[i],
         )
     };
-    let n_ab = a.hypot(b);
-    let n_cd = c.hypot(d);
+    // |a|, |b|, |c|, |d| ≤ √2, so the plain square root neither overflows
+    // nor underflows where it matters, and is much faster than `hypot`.
+    let n_ab = (a * a + b * b).sqrt();
+    let n_cd = (c * c + d * d).sqrt();
     // margin = min(β', π − β') for the proper-form middle angle β' ∈ [0, π],
     // each computed from its own atan2 so that both ends are accurate.
     let near_zero = n_cd <= n_ab;

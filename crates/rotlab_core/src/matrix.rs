@@ -42,13 +42,13 @@ impl MatrixCheck {
 /// ```
 #[must_use]
 pub fn matrix_check(m: DMat3) -> MatrixCheck {
-    let gram = m.transpose() * m - DMat3::IDENTITY;
-    let orthogonality_error = gram
-        .to_cols_array()
-        .iter()
-        .map(|x| x * x)
-        .sum::<f64>()
-        .sqrt();
+    // MᵀM − I is symmetric; its entries are dot products of the columns.
+    let (a, b, c) = (m.x_axis, m.y_axis, m.z_axis);
+    let diagonal = [a.dot(a) - 1.0, b.dot(b) - 1.0, c.dot(c) - 1.0];
+    let off = [a.dot(b), a.dot(c), b.dot(c)];
+    let sum_sq =
+        diagonal.iter().map(|x| x * x).sum::<f64>() + 2.0 * off.iter().map(|x| x * x).sum::<f64>();
+    let orthogonality_error = sum_sq.sqrt();
     MatrixCheck {
         orthogonality_error,
         det: m.determinant(),
@@ -59,27 +59,26 @@ pub fn matrix_check(m: DMat3) -> MatrixCheck {
 /// The error [`Rotation::from_matrix`] reports for `m`, if any.
 pub(crate) fn validate(m: DMat3) -> Result<(), RotationError> {
     let check = matrix_check(m);
+    if check.is_rotation() {
+        return Ok(());
+    }
     if !check.finite {
         return Err(RotationError::new("matrix entries must be finite numbers"));
     }
     let det = format_significant(check.det, 3);
     let orth = format_significant(check.orthogonality_error, 3);
     let orthogonal = check.orthogonality_error <= MATRIX_TOLERANCE;
-    if check.det < 0.0 {
-        return Err(RotationError::new(if orthogonal {
-            format!("not a rotation: det = {det} (a reflection)")
-        } else {
-            format!(
-                "not a rotation: det = {det} (a reflection), and the columns are not orthonormal (‖MᵀM − I‖ = {orth})"
-            )
-        }));
-    }
-    if !orthogonal {
-        return Err(RotationError::new(format!(
+    Err(RotationError::new(if check.det < 0.0 && orthogonal {
+        format!("not a rotation: det = {det} (a reflection)")
+    } else if check.det < 0.0 {
+        format!(
+            "not a rotation: det = {det} (a reflection), and the columns are not orthonormal (‖MᵀM − I‖ = {orth})"
+        )
+    } else {
+        format!(
             "not a rotation: the columns are not orthonormal (‖MᵀM − I‖ = {orth}, tolerance {MATRIX_TOLERANCE:e}), det = {det}"
-        )));
-    }
-    Ok(())
+        )
+    }))
 }
 
 /// The quaternion of a (validated) rotation matrix by Shepperd's method: the

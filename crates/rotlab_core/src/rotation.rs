@@ -142,12 +142,14 @@ impl Rotation {
     }
 
     /// The stored unit quaternion, with its stored sign (not canonicalised).
+    #[inline]
     #[must_use]
     pub fn quat(&self) -> DQuat {
         self.0
     }
 
     /// The stored quaternion as `[w, x, y, z]`, with its stored sign.
+    #[inline]
     #[must_use]
     pub fn wxyz(&self) -> [f64; 4] {
         [self.0.w, self.0.x, self.0.y, self.0.z]
@@ -178,11 +180,13 @@ impl Rotation {
     /// The rotation matrix (acts on column vectors: `v' = M v`).
     ///
     /// Uses `2/‖q‖²` rather than 2 so the matrix is orthogonal to rounding
-    /// even if the norm is a few ulp off.
+    /// even though the norm may be a few ulp off; as `‖q‖² = 1 + δ` with
+    /// `|δ| ≤ 8 eps`, `2(2 − ‖q‖²)` equals it to `O(δ²)` without a division.
+    #[inline]
     #[must_use]
     pub fn to_matrix(&self) -> DMat3 {
         let DQuat { x, y, z, w } = self.0;
-        let s = 2.0 / (x * x + y * y + z * z + w * w);
+        let s = 2.0 * (2.0 - (x * x + y * y + z * z + w * w));
         let (xs, ys, zs) = (x * s, y * s, z * s);
         let (wx, wy, wz) = (w * xs, w * ys, w * zs);
         let (xx, xy, xz) = (x * xs, x * ys, x * zs);
@@ -332,12 +336,14 @@ impl Rotation {
 
     /// The Euler angles in the given convention, with a gimbal-lock report.
     /// See [`EulerConvention`] for ranges.
+    #[inline]
     #[must_use]
     pub fn to_euler(&self, conv: EulerConvention) -> EulerAngles {
         crate::euler::decompose(self.0, conv)
     }
 
     /// Rotates `v`: `v' = q v q⁻¹ = v + 2w(b×v) + 2b×(b×v)`.
+    #[inline]
     #[must_use]
     pub fn apply(&self, v: DVec3) -> DVec3 {
         let b = DVec3::new(self.0.x, self.0.y, self.0.z);
@@ -347,12 +353,14 @@ impl Rotation {
 
     /// `self ∘ first`: first `first`, then `self`. The matrix is
     /// `self.to_matrix() * first.to_matrix()`; `s * t == s.after(&t)`.
+    #[inline]
     #[must_use]
     pub fn after(&self, first: &Rotation) -> Rotation {
         Self::from_unit(self.0 * first.0)
     }
 
     /// The rotation undoing this one (`q⁻¹ = w − v`).
+    #[inline]
     #[must_use]
     pub fn inverse(&self) -> Rotation {
         Rotation(self.0.conjugate())

@@ -84,7 +84,29 @@
 //! # Ok::<(), rotlab_core::RotationError>(())
 //! ```
 //!
+//! * **The plane**: [`Rotation2`] is an angle, a 2×2 matrix and a unit
+//!   complex number at once; composing adds angles.
+//!
+//! ```
+//! use rotlab_core::{DVec2, Rotation2};
+//! use std::f64::consts::FRAC_PI_6;
+//! let v = Rotation2::from_angle(FRAC_PI_6).apply(DVec2::X);
+//! assert!((v - DVec2::new(3f64.sqrt() / 2.0, 0.5)).length() < 1e-15);
+//! ```
+//!
 //! Angles are radians everywhere in code; only [`text`] speaks degrees.
+//!
+//! # Contents
+//!
+//! * [`Rotation`]: construction from and conversion to quaternions,
+//!   matrices ([`nearest_rotation`] for matrices that are not quite
+//!   rotations), axis-angle, rotation vectors, Euler angles
+//!   ([`EulerConvention`], [`EulerAngles`], [`GimbalReport`]), the polar
+//!   form, `exp`/`log`/`powf`/`sqrt`.
+//! * [`interp`]: slerp, nlerp, a C¹ keyframe [`interp::Spline`], the mean.
+//! * [`align`]: the rotation that best maps one set of vectors to another.
+//! * [`text`]: the URL fragment and pasted numbers; never panics.
+//! * [`SplitMix64`] and [`random_rotation`]: seeded, uniform on SO(3).
 
 #![warn(missing_docs)]
 

@@ -1,7 +1,8 @@
 //! The eframe application: owns the state, lays out the panel and the scene, applies edits.
 
+use crate::labs::Labs;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit};
+use crate::state::{AppState, Edit, LabKind};
 use crate::ui::{self, PanelState};
 
 /// Below this window width the panel goes under the scene instead of beside it.
@@ -12,6 +13,7 @@ pub struct RotlabApp {
     /// The single source of truth.
     pub state: AppState,
     panel: PanelState,
+    labs: Labs,
     camera: OrbitCamera,
     /// A message about the last rejected input (URL fragment), shown at the top of the panel.
     pub message: Option<String>,
@@ -36,6 +38,7 @@ impl RotlabApp {
         let mut app = Self {
             state: AppState::default(),
             panel: PanelState::default(),
+            labs: Labs::default(),
             camera: OrbitCamera::default(),
             message: None,
             frames: 0,
@@ -63,7 +66,7 @@ impl RotlabApp {
     /// The `rotlab.state()` object as JSON.
     #[must_use]
     pub fn state_json(&self) -> String {
-        self.state.snapshot().to_json(&self.backend)
+        self.state.snapshot().to_json(&self.backend, self.state.lab)
     }
 
     fn keyboard(ui: &egui::Ui) -> Option<Edit> {
@@ -100,6 +103,10 @@ impl eframe::App for RotlabApp {
         let narrow = ui.available_width() < NARROW_WIDTH;
         let mut edit = Self::keyboard(ui);
 
+        egui::Panel::top("top").show(ui, |ui| {
+            edit = edit.or(top_bar(ui, &self.state));
+        });
+
         let panel = if narrow {
             egui::Panel::bottom("panel")
                 .resizable(true)
@@ -114,30 +121,46 @@ impl eframe::App for RotlabApp {
                 if let Some(message) = &self.message {
                     ui.colored_label(ui.visuals().error_fg_color, message);
                 }
-                edit = edit.or(ui::panel(ui, &snapshot, &mut self.panel));
+                edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
             });
         });
 
-        let desc = SceneDesc {
-            world_from_body: self.state.world_from_body,
-            convention: snapshot.convention,
-            euler_angles: self
-                .panel
-                .shown_euler_degrees(&snapshot)
-                .map(f64::to_radians),
-            gimbal_margin: snapshot.gimbal.margin,
-            show_gimbal: true,
-            show_axis_angle: true,
-            show_ghost: true,
-            probe: None,
-        };
+        if let Some(lab) = self.state.lab {
+            let side = if narrow {
+                egui::Panel::bottom("lab")
+            } else {
+                egui::Panel::right("lab")
+            };
+            side.resizable(true).default_size(320.0).show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    edit = edit.or(self.labs.controls(ui, lab, &self.state));
+                });
+            });
+        }
+
         egui::CentralPanel::default().show(ui, |ui| {
-            scene::show(ui, &mut self.camera, &desc);
+            let drawn = self
+                .state
+                .lab
+                .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
+            if !drawn {
+                let desc = SceneDesc {
+                    euler_angles: self
+                        .panel
+                        .shown_euler_degrees(&snapshot)
+                        .map(f64::to_radians),
+                    ..SceneDesc::new(self.state.world_from_body, snapshot.convention)
+                };
+                scene::show(ui, &mut self.camera, &desc);
+            }
         });
 
         if let Some(edit) = edit {
             self.state.apply(edit);
             self.message = None;
+            ui.ctx().request_repaint();
+        }
+        if self.labs.animating() {
             ui.ctx().request_repaint();
         }
         #[cfg(target_arch = "wasm32")]
@@ -149,4 +172,52 @@ impl eframe::App for RotlabApp {
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(self)
     }
+}
+
+/// The menu bar: labs, undo/redo/reset.
+fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
+    let mut edit = None;
+    ui.horizontal(|ui| {
+        ui.strong("rotlab");
+        ui.separator();
+        let current = state.lab.map_or("Labs: none", LabKind::name);
+        egui::ComboBox::from_id_salt("lab")
+            .selected_text(format!("Lab: {current}"))
+            .show_ui(ui, |ui| {
+                if ui.selectable_label(state.lab.is_none(), "none").clicked() {
+                    edit = Some(Edit::Lab(None));
+                }
+                for lab in LabKind::ALL {
+                    if ui
+                        .selectable_label(state.lab == Some(lab), lab.name())
+                        .clicked()
+                    {
+                        edit = Some(Edit::Lab(Some(lab)));
+                    }
+                }
+            });
+        ui.separator();
+        if ui
+            .add_enabled(state.can_undo(), egui::Button::new("Undo"))
+            .on_hover_text("Ctrl+Z")
+            .clicked()
+        {
+            edit = Some(Edit::Undo);
+        }
+        if ui
+            .add_enabled(state.can_redo(), egui::Button::new("Redo"))
+            .on_hover_text("Ctrl+Shift+Z")
+            .clicked()
+        {
+            edit = Some(Edit::Redo);
+        }
+        if ui
+            .button("Reset")
+            .on_hover_text("back to the identity rotation")
+            .clicked()
+        {
+            edit = Some(Edit::Reset);
+        }
+    });
+    edit
 }

@@ -4,8 +4,10 @@
 //! edits in one place ([`AppState::apply`]), so undo, the URL fragment and the JS API all see the
 //! same changes.
 
+mod options;
 mod snapshot;
 
+pub use options::{EmbedMode, LabKind};
 pub use snapshot::Snapshot;
 
 use rotlab_core::text::{self, FragmentSpec};
@@ -30,6 +32,10 @@ pub enum Edit {
     Undo,
     /// Redo the last undone rotation edit.
     Redo,
+    /// Open an experiment (or close it with `None`).
+    Lab(Option<LabKind>),
+    /// Lecture mode on or off (large type, thick lines, high contrast).
+    Lecture(bool),
 }
 
 /// The application state that is persisted, shared in the URL and exposed to JS.
@@ -39,6 +45,12 @@ pub struct AppState {
     pub world_from_body: Rotation,
     /// The Euler convention the panel and the gimbal use.
     pub convention: EulerConvention,
+    /// The open experiment, if any (`&lab=NAME`).
+    pub lab: Option<LabKind>,
+    /// Lecture mode (`&lecture=1`).
+    pub lecture: bool,
+    /// Embedded in another page (`&embed=…`): scene only, or scene and one view.
+    pub embed: Option<EmbedMode>,
     undo: Vec<Rotation>,
     redo: Vec<Rotation>,
 }
@@ -48,6 +60,9 @@ impl Default for AppState {
         Self {
             world_from_body: Rotation::IDENTITY,
             convention: EulerConvention::NOTES_XYZ,
+            lab: None,
+            lecture: false,
+            embed: None,
             undo: Vec::new(),
             redo: Vec::new(),
         }
@@ -73,6 +88,8 @@ impl AppState {
                     self.world_from_body = next;
                 }
             }
+            Edit::Lab(lab) => self.lab = lab,
+            Edit::Lecture(on) => self.lecture = on,
         }
     }
 
@@ -100,8 +117,9 @@ impl AppState {
         !self.redo.is_empty()
     }
 
-    /// Applies a URL fragment (`q=…`, `m=…`, `euler=SEQ,a,b,c`, `axis=…&angle=…`, `conv=SEQ`;
-    /// a leading `#` is allowed). The state is unchanged if anything in it is wrong.
+    /// Applies a URL fragment (`q=…`, `m=…`, `euler=SEQ,a,b,c`, `axis=…&angle=…`, `conv=SEQ`,
+    /// `lab=NAME`, `lecture=0|1`, `embed=…`; a leading `#` is allowed). Everything is checked
+    /// before anything is applied, so the state is unchanged if any part is wrong.
     ///
     /// # Errors
     /// A human-readable message saying what is wrong with the fragment.
@@ -111,10 +129,15 @@ impl AppState {
             convention,
             other,
         } = text::parse_fragment(fragment).map_err(|e| e.to_string())?;
-        if let Some((key, _)) = other.first() {
-            return Err(format!(
-                "unknown key '{key}' (expected q, m, euler, axis and angle, or conv)"
-            ));
+        let options = options::FragmentOptions::parse(&other)?;
+        if let Some(lab) = options.lab {
+            self.apply(Edit::Lab(lab.0));
+        }
+        if let Some(on) = options.lecture {
+            self.apply(Edit::Lecture(on));
+        }
+        if let Some(embed) = options.embed {
+            self.embed = embed.0;
         }
         if let Some(c) = convention {
             self.apply(Edit::Convention(c));
@@ -128,7 +151,19 @@ impl AppState {
     /// The URL fragment (without `#`) that reproduces this state exactly.
     #[must_use]
     pub fn fragment(&self) -> String {
-        text::format_fragment(&self.world_from_body, self.convention)
+        let mut f = text::format_fragment(&self.world_from_body, self.convention);
+        if let Some(lab) = self.lab {
+            f.push_str("&lab=");
+            f.push_str(lab.name());
+        }
+        if self.lecture {
+            f.push_str("&lecture=1");
+        }
+        if let Some(embed) = self.embed {
+            f.push_str("&embed=");
+            f.push_str(embed.name());
+        }
+        f
     }
 
     /// Every view of the rotation, derived now.
@@ -148,6 +183,10 @@ mod tests {
         s.apply_fragment("euler=xyz,30,0,0").expect("valid");
         let before = s.world_from_body.wxyz();
         for bad in [
+            "lab=nope",
+            "lecture=maybe",
+            "embed=sideways",
+            "q=1,0,0,0&lab=nope",
             "q=1,2,3",
             "q=0,0,0,0",
             "m=1,0,0,0,1,0,0,0,-1",
@@ -163,12 +202,16 @@ mod tests {
     #[test]
     fn fragment_round_trips_exactly() {
         let mut s = AppState::default();
-        s.apply_fragment("euler=ZYX,12.5,-33,71").expect("valid");
+        s.apply_fragment("euler=ZYX,12.5,-33,71&lab=interp&lecture=1&embed=euler")
+            .expect("valid");
         let mut t = AppState::default();
         t.apply_fragment(&s.fragment())
             .expect("own fragment parses");
         assert_eq!(t.world_from_body.wxyz(), s.world_from_body.wxyz());
         assert_eq!(t.convention, s.convention);
+        assert_eq!(t.lab, Some(LabKind::Interp));
+        assert!(t.lecture);
+        assert_eq!(t.embed, Some(EmbedMode::Euler));
     }
 
     #[test]

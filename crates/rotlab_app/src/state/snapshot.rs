@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use rotlab_core::{EulerConvention, GimbalReport, Rotation};
 
-use super::GIMBAL_WARNING;
+use super::{GIMBAL_WARNING, LabKind};
 
 /// The derived views of a rotation. Angles in degrees, as the UI and the JS API show them.
 #[derive(Clone, Debug)]
@@ -49,9 +49,10 @@ impl Snapshot {
         self.gimbal.locked || self.gimbal.margin < GIMBAL_WARNING
     }
 
-    /// The `rotlab.state()` object as JSON, with `backend` ("webgpu", "webgl2", …) added.
+    /// The `rotlab.state()` object as JSON, with `backend` ("webgpu", "webgl2", …) and the open
+    /// lab (`null` when none) added.
     #[must_use]
-    pub fn to_json(&self, backend: &str) -> String {
+    pub fn to_json(&self, backend: &str, lab: Option<LabKind>) -> String {
         let mut s = String::with_capacity(512);
         s.push_str("{\"quaternion\":");
         push_array(&mut s, &self.quaternion);
@@ -72,11 +73,12 @@ impl Snapshot {
         push_array(&mut s, &self.axis);
         let _ = write!(
             s,
-            ",\"degrees\":{}}},\"gimbal_lock\":{{\"locked\":{},\"margin_degrees\":{}}},\"backend\":\"{}\"}}",
+            ",\"degrees\":{}}},\"gimbal_lock\":{{\"locked\":{},\"margin_degrees\":{}}},\"backend\":\"{}\",\"lab\":{}}}",
             json_number(self.angle_degrees),
             self.near_gimbal_lock(),
             json_number(self.gimbal.margin.to_degrees()),
             backend.escape_default(),
+            lab.map_or_else(|| "null".to_owned(), |l| format!("\"{}\"", l.name())),
         );
         s
     }
@@ -110,7 +112,8 @@ mod tests {
     fn json_has_every_field_and_exact_numbers() {
         let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])
             .expect("finite");
-        let json = Snapshot::of(r, EulerConvention::NOTES_XYZ).to_json("webgl2");
+        let json =
+            Snapshot::of(r, EulerConvention::NOTES_XYZ).to_json("webgl2", Some(LabKind::TwoD));
         for key in [
             "\"quaternion\":[",
             "\"matrix\":[[",

@@ -6,7 +6,7 @@
 use egui::RichText;
 use rotlab_core::{EulerConvention, Rotation};
 
-use crate::state::{Edit, Snapshot};
+use crate::state::{AppState, Edit, Snapshot};
 
 /// Transient state of the views: the numbers of the view being edited, kept while the edit lasts
 /// so a slider never jumps under the mouse (e.g. at gimbal lock, where the angles are not unique).
@@ -28,7 +28,13 @@ impl PanelState {
 pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 
 /// Shows the panel for `snapshot` and returns the edit the user made this frame, if any.
-pub fn panel(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
+pub fn panel(
+    ui: &mut egui::Ui,
+    state: &AppState,
+    snapshot: &Snapshot,
+    panel: &mut PanelState,
+) -> Option<Edit> {
+    let _ = state;
     let mut edit = None;
     ui.heading("rotlab");
     ui.label("One rotation, three ways. Active rotation, right-handed, column vectors.");

@@ -124,7 +124,23 @@ const fn all_conventions() -> [EulerConvention; 24] {
 const GREEK: [char; 3] = ['α', 'β', 'γ'];
 
 impl EulerConvention {
-    /// The notes' x-y-z rotation: extrinsic `"xyz"`, `R = Z(γ)·Y(β)·X(α)`.
+    /// The notes' x-y-z rotation: extrinsic `"xyz"`, `R = Z(γ)·Y(β)·X(α)`,
+    /// whose product the notes write out in full:
+    ///
+    /// ```
+    /// use rotlab_core::{DMat3, EulerConvention, Rotation};
+    /// let (a, b, g) = (0.4_f64, -1.1_f64, 2.5_f64);
+    /// let ((sa, ca), (sb, cb), (sg, cg)) = (a.sin_cos(), b.sin_cos(), g.sin_cos());
+    /// let rows = [
+    ///     [cg * cb, cg * sb * sa - sg * ca, cg * sb * ca + sg * sa],
+    ///     [sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa],
+    ///     [-sb, cb * sa, cb * ca],
+    /// ];
+    /// let want = DMat3::from_cols_array_2d(&rows).transpose(); // rows → glam's columns
+    /// let m = Rotation::from_euler(EulerConvention::NOTES_XYZ, [a, b, g])?.to_matrix();
+    /// assert!(m.abs_diff_eq(want, 1e-15));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
     pub const NOTES_XYZ: EulerConvention = conv(Axis::X, Axis::Y, Axis::Z, false);
 
     /// All 24 conventions: the 12 extrinsic (the 6 Tait-Bryan `xyz, xzy, yxz,
@@ -307,6 +323,26 @@ pub struct GimbalReport {
 }
 
 /// Which combination of the first and third angles is determined at a lock.
+///
+/// The notes' example: at `β = π/2` the x-y-z matrix is
+/// `[[0, −sin(γ−α), cos(γ−α)], [0, cos(γ−α), sin(γ−α)], [−1, 0, 0]]`, which
+/// depends on `γ − α` only:
+///
+/// ```
+/// use rotlab_core::{DMat3, EulerConvention, Rotation, Surviving};
+/// use std::f64::consts::FRAC_PI_2;
+/// let xyz = EulerConvention::NOTES_XYZ;
+/// let (a, g) = (0.3_f64, 1.2_f64);
+/// let (s, c) = (g - a).sin_cos();
+/// let want = DMat3::from_cols_array_2d(&[[0.0, -s, c], [0.0, c, s], [-1.0, 0.0, 0.0]]).transpose();
+/// let locked = Rotation::from_euler(xyz, [a, FRAC_PI_2, g])?;
+/// assert!(locked.to_matrix().abs_diff_eq(want, 1e-15));
+/// // Raising α and γ together keeps γ − α, so nothing moves:
+/// let moved = Rotation::from_euler(xyz, [a + 0.5, FRAC_PI_2, g + 0.5])?;
+/// assert!(moved.approx_eq(&locked, 1e-15));
+/// assert_eq!(locked.to_euler(xyz).gimbal.survives, Surviving::Difference);
+/// # Ok::<(), rotlab_core::RotationError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Surviving {
     /// Only `α + γ`: the first and third rings now spin about the same line

@@ -1,7 +1,9 @@
 // Loads the wasm app and exposes the JS API on `window.rotlab` (documented in the README):
-//   rotlab.ready          Promise, resolves once the first frame has been drawn
-//   rotlab.state()        plain object with every view of the current rotation
-//   rotlab.set(fragment)  applies the URL-fragment grammar; null on success, else an error string
+//   rotlab.ready              Promise, resolves once the first frame has been drawn
+//   rotlab.state()            plain object with every view of the current rotation
+//   rotlab.set(fragment)      applies the URL-fragment grammar; null on success, else an error string
+//   rotlab.on("change", f)    calls f(state) after every change of the state; returns an unsubscribe function
+// A parent page (rotlab in an iframe) uses the same API through postMessage; see README "Embedding".
 import init, { WebHandle } from './pkg/rotlab.js';
 
 const status = document.getElementById('rotlab_status');
@@ -40,17 +42,76 @@ function hasWebGpuOrWebGl2() {
   }
 }
 
+const listeners = new Set();
+const subscribers = new Map(); // window -> origin, for postMessage "change" events
+
+// Called by the app (web.rs) whenever the state's fragment changed.
+window.__rotlab_changed = () => {
+  if (listeners.size === 0 && subscribers.size === 0) return;
+  const state = window.rotlab.state();
+  for (const f of listeners) {
+    try { f(state); } catch (e) { console.warn('rotlab change listener failed:', e); }
+  }
+  for (const [target, origin] of subscribers) {
+    target.postMessage({ rotlab: 1, event: 'change', state }, origin);
+  }
+};
+
 window.rotlab = Object.freeze({
   ready,
+  on(event, callback) {
+    if (event !== 'change' || typeof callback !== 'function') {
+      throw new TypeError('rotlab.on expects ("change", function)');
+    }
+    listeners.add(callback);
+    return () => listeners.delete(callback);
+  },
   state() {
     const json = handle && handle.state_json();
     return json ? JSON.parse(json) : null;
+  },
+  frames() {
+    return handle ? handle.frames() : 0;
+  },
+  frameTimesMs() {
+    return handle ? Array.from(handle.frame_times_ms()) : [];
   },
   set(text) {
     if (!handle) return 'rotlab is not running yet (wait for rotlab.ready)';
     if (typeof text !== 'string') return 'rotlab.set expects a string such as "euler=xyz,30,0,0"';
     return handle.set(text) ?? null;
   },
+});
+
+// postMessage API for embedding pages. Only messages of exactly this shape are acted on:
+//   { rotlab: 1, id?: string|number, method: "set", args: [fragment] }  -> reply { rotlab: 1, id, result }
+//   { rotlab: 1, id?, method: "state" }                                  -> reply { rotlab: 1, id, result: state }
+//   { rotlab: 1, id?, method: "subscribe" | "unsubscribe" }              -> "change" events { rotlab: 1, event: "change", state }
+// Anything else is ignored silently (other libraries share the channel).
+const METHODS = new Set(['set', 'state', 'subscribe', 'unsubscribe']);
+
+function validMessage(data) {
+  if (data === null || typeof data !== 'object' || Array.isArray(data)) return false;
+  if (data.rotlab !== 1 || !METHODS.has(data.method)) return false;
+  if ('id' in data && typeof data.id !== 'string' && typeof data.id !== 'number') return false;
+  if (data.method === 'set') {
+    return Array.isArray(data.args) && data.args.length === 1 && typeof data.args[0] === 'string';
+  }
+  return !('args' in data) || (Array.isArray(data.args) && data.args.length === 0);
+}
+
+window.addEventListener('message', async (event) => {
+  const data = event.data;
+  if (!validMessage(data) || !event.source) return;
+  await ready;
+  const reply = (result) => event.source.postMessage({ rotlab: 1, id: data.id ?? null, result }, event.origin);
+  switch (data.method) {
+    case 'set': reply(window.rotlab.set(data.args[0])); break;
+    case 'state': reply(window.rotlab.state()); break;
+    case 'subscribe': subscribers.set(event.source, event.origin); reply(null); break;
+    case 'unsubscribe': subscribers.delete(event.source); reply(null); break;
+    default: break;
+  }
 });
 
 function waitForFirstFrame() {
@@ -91,6 +152,11 @@ async function main() {
   window.addEventListener('hashchange', () => handle.hash_changed(fragment()));
   waitForFirstFrame();
   watchForPanic();
+}
+
+// Offline: once visited, the service worker serves the page without a network.
+if ('serviceWorker' in navigator && window.location.protocol !== 'file:') {
+  navigator.serviceWorker.register('sw.js').catch((e) => console.warn('no offline support:', e));
 }
 
 main();

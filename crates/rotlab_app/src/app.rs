@@ -1,9 +1,15 @@
 //! The eframe application: owns the state, lays out the panel and the scene, applies edits.
 
+use std::fmt::Write as _;
+
+use crate::chrome::{self, Command};
 use crate::labs::Labs;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, LabKind};
+use crate::state::{AppState, Edit, EmbedMode};
 use crate::ui::{self, PanelState};
+
+/// How many frame times [`RotlabApp::frame_ms`] keeps.
+pub const FRAME_HISTORY: usize = 2000;
 
 /// Below this window width the panel goes under the scene instead of beside it.
 const NARROW_WIDTH: f32 = 700.0;
@@ -19,8 +25,19 @@ pub struct RotlabApp {
     pub message: Option<String>,
     /// Frames drawn so far (the JS API's `ready` waits for the first).
     pub frames: u64,
+    /// CPU time of recent frames in milliseconds (eframe's measure of a whole frame: UI and
+    /// painting), newest last, at most [`FRAME_HISTORY`]. Read by the benchmark.
+    pub frame_ms: std::collections::VecDeque<f32>,
     /// Name of the graphics backend: "webgpu", "webgl2", "vulkan", … or "none".
     pub backend: String,
+    /// The "?" overlay is open.
+    pub show_help: bool,
+    /// Dark theme (the default: it suits a projector and the scene).
+    pub dark: bool,
+    /// Where the scene was drawn last frame (for "Save PNG").
+    scene_rect: egui::Rect,
+    /// A lab command (next/previous/play) from the keyboard, for the open lab.
+    labs_command: Option<Command>,
     ctx: egui::Context,
 }
 
@@ -42,7 +59,12 @@ impl RotlabApp {
             camera: OrbitCamera::default(),
             message: None,
             frames: 0,
+            frame_ms: std::collections::VecDeque::with_capacity(FRAME_HISTORY),
             backend,
+            show_help: false,
+            dark: true,
+            scene_rect: egui::Rect::NOTHING,
+            labs_command: None,
             ctx: cc.egui_ctx.clone(),
         };
         if let Some(f) = fragment.filter(|f| !f.trim_start_matches('#').is_empty())
@@ -63,27 +85,48 @@ impl RotlabApp {
         result
     }
 
-    /// The `rotlab.state()` object as JSON.
+    /// The `rotlab.state()` object as JSON, with the camera added.
     #[must_use]
     pub fn state_json(&self) -> String {
-        self.state.snapshot().to_json(&self.backend, self.state.lab)
+        let mut json = self.state.snapshot().to_json(&self.backend, self.state.lab);
+        json.pop();
+        let _ = write!(
+            json,
+            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"lecture\":{},\"embed\":{}}}",
+            f64::from(self.camera.yaw.to_degrees()),
+            f64::from(self.camera.pitch.to_degrees()),
+            f64::from(self.camera.distance),
+            self.state.lecture,
+            self.state
+                .embed
+                .map_or_else(|| "null".to_owned(), |e| format!("\"{}\"", e.name())),
+        );
+        json
     }
 
-    fn keyboard(ui: &egui::Ui) -> Option<Edit> {
-        ui.input_mut(|i| {
-            let redo = egui::KeyboardShortcut::new(
-                egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
-                egui::Key::Z,
-            );
-            let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Z);
-            if i.consume_shortcut(&redo) {
-                Some(Edit::Redo)
-            } else if i.consume_shortcut(&undo) {
-                Some(Edit::Undo)
-            } else {
-                None
+    /// Carries out a command from the top bar or the keyboard; returns an edit to apply.
+    fn run(&mut self, command: Command) -> Option<Edit> {
+        match command {
+            Command::Edit(edit) => return Some(edit),
+            Command::ToggleHelp => self.show_help = !self.show_help,
+            Command::CloseHelp => self.show_help = false,
+            Command::ToggleTheme => self.dark = !self.dark,
+            Command::ToggleFullscreen => toggle_fullscreen(&self.ctx),
+            Command::SavePng => {
+                let (rect, ppp) = (self.scene_rect, self.ctx.pixels_per_point());
+                self.ctx.request_screenshot(move |image| {
+                    crate::export::save_png(
+                        &crate::export::crop(&image, rect, ppp),
+                        "rotlab-scene.png",
+                    );
+                });
             }
-        })
+            Command::CopyLink => self.ctx.copy_text(share_link(&self.state.fragment())),
+            Command::Next | Command::Previous | Command::PlayPause => {
+                self.labs_command = Some(command);
+            }
+        }
+        None
     }
 }
 
@@ -98,32 +141,52 @@ fn backend_name(backend: eframe::egui_wgpu::wgpu::Backend) -> String {
 }
 
 impl eframe::App for RotlabApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if let Some(seconds) = frame.info().cpu_usage {
+            if self.frame_ms.len() == FRAME_HISTORY {
+                self.frame_ms.pop_front();
+            }
+            self.frame_ms.push_back(seconds * 1000.0);
+        }
+        chrome::apply_style(ui.ctx(), self.state.lecture, self.dark);
         let snapshot = self.state.snapshot();
         let narrow = ui.available_width() < NARROW_WIDTH;
-        let mut edit = Self::keyboard(ui);
+        let mut commands = chrome::shortcuts(ui, &self.state);
+        let mut edit = None;
 
-        egui::Panel::top("top").show(ui, |ui| {
-            edit = edit.or(top_bar(ui, &self.state));
-        });
-
-        let panel = if narrow {
-            egui::Panel::bottom("panel")
-                .resizable(true)
-                .default_size(ui.available_height() * 0.5)
-        } else {
-            egui::Panel::left("panel")
-                .resizable(true)
-                .default_size(340.0)
-        };
-        panel.show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                if let Some(message) = &self.message {
-                    ui.colored_label(ui.visuals().error_fg_color, message);
-                }
-                edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
-            });
-        });
+        match self.state.embed {
+            None => {
+                egui::Panel::top("top").show(ui, |ui| {
+                    commands.extend(chrome::top_bar(ui, &self.state));
+                });
+                let panel = if narrow {
+                    egui::Panel::bottom("panel")
+                        .resizable(true)
+                        .default_size(ui.available_height() * 0.5)
+                } else {
+                    egui::Panel::left("panel")
+                        .resizable(true)
+                        .default_size(340.0)
+                };
+                panel.show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        if let Some(message) = &self.message {
+                            ui.colored_label(ui.visuals().error_fg_color, message);
+                        }
+                        edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                    });
+                });
+            }
+            Some(EmbedMode::SceneOnly) => {}
+            Some(_view) => {
+                // Scene and one view: the panel, compact, under the scene.
+                egui::Panel::bottom("panel")
+                    .resizable(false)
+                    .show(ui, |ui| {
+                        edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                    });
+            }
+        }
 
         if let Some(lab) = self.state.lab {
             let side = if narrow {
@@ -143,7 +206,9 @@ impl eframe::App for RotlabApp {
                 .state
                 .lab
                 .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
-            if !drawn {
+            if drawn {
+                self.scene_rect = ui.max_rect();
+            } else {
                 let desc = SceneDesc {
                     euler_angles: self
                         .panel
@@ -151,10 +216,16 @@ impl eframe::App for RotlabApp {
                         .map(f64::to_radians),
                     ..SceneDesc::new(self.state.world_from_body, snapshot.convention)
                 };
-                scene::show(ui, &mut self.camera, &desc);
+                self.scene_rect = scene::show(ui, &mut self.camera, &desc).rect;
             }
         });
+        if self.show_help {
+            chrome::help_window(ui.ctx(), &mut self.show_help);
+        }
 
+        for command in commands {
+            edit = edit.or(self.run(command));
+        }
         if let Some(edit) = edit {
             self.state.apply(edit);
             self.message = None;
@@ -164,7 +235,7 @@ impl eframe::App for RotlabApp {
             ui.ctx().request_repaint();
         }
         #[cfg(target_arch = "wasm32")]
-        crate::web::write_fragment(&self.state.fragment());
+        crate::web::sync_fragment(&self.state.fragment());
         self.frames += 1;
     }
 
@@ -174,50 +245,27 @@ impl eframe::App for RotlabApp {
     }
 }
 
-/// The menu bar: labs, undo/redo/reset.
-fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-    let mut edit = None;
-    ui.horizontal(|ui| {
-        ui.strong("rotlab");
-        ui.separator();
-        let current = state.lab.map_or("Labs: none", LabKind::name);
-        egui::ComboBox::from_id_salt("lab")
-            .selected_text(format!("Lab: {current}"))
-            .show_ui(ui, |ui| {
-                if ui.selectable_label(state.lab.is_none(), "none").clicked() {
-                    edit = Some(Edit::Lab(None));
-                }
-                for lab in LabKind::ALL {
-                    if ui
-                        .selectable_label(state.lab == Some(lab), lab.name())
-                        .clicked()
-                    {
-                        edit = Some(Edit::Lab(Some(lab)));
-                    }
-                }
-            });
-        ui.separator();
-        if ui
-            .add_enabled(state.can_undo(), egui::Button::new("Undo"))
-            .on_hover_text("Ctrl+Z")
-            .clicked()
-        {
-            edit = Some(Edit::Undo);
-        }
-        if ui
-            .add_enabled(state.can_redo(), egui::Button::new("Redo"))
-            .on_hover_text("Ctrl+Shift+Z")
-            .clicked()
-        {
-            edit = Some(Edit::Redo);
-        }
-        if ui
-            .button("Reset")
-            .on_hover_text("back to the identity rotation")
-            .clicked()
-        {
-            edit = Some(Edit::Reset);
-        }
-    });
-    edit
+/// The link that reproduces the state: the page URL with the fragment (web), or the fragment.
+fn share_link(fragment: &str) -> String {
+    #[cfg(target_arch = "wasm32")]
+    {
+        crate::web::page_url_with_fragment(fragment)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        format!("#{fragment}")
+    }
+}
+
+fn toggle_fullscreen(ctx: &egui::Context) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = ctx;
+        crate::web::toggle_fullscreen();
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+    }
 }

@@ -2,6 +2,8 @@
 //! this crate holds the state, the panel, the wgpu scene and the native and web entry points.
 
 pub mod app;
+pub mod chrome;
+pub mod export;
 pub mod labs;
 pub mod scene;
 pub mod state;

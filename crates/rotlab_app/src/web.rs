@@ -64,6 +64,15 @@ impl WebHandle {
             .map_or(0.0, |app| app.frames as f64)
     }
 
+    /// CPU milliseconds of the most recent frames (UI and painting), oldest first; for benchmarks.
+    #[must_use]
+    pub fn frame_times_ms(&self) -> Vec<f32> {
+        self.runner
+            .app_mut::<RotlabApp>()
+            .map(|app| app.frame_ms.iter().copied().collect())
+            .unwrap_or_default()
+    }
+
     /// `rotlab.state()` as JSON, or `None` while the app is not running.
     #[must_use]
     pub fn state_json(&self) -> Option<String> {
@@ -98,8 +107,65 @@ impl WebHandle {
     }
 }
 
-/// Writes the fragment into the address bar without a new history entry or a `hashchange`.
-pub fn write_fragment(fragment: &str) {
+/// Small browser helpers that are simpler in JS: a PNG download of RGBA pixels, and the change
+/// notification behind `rotlab.on("change", …)` and the postMessage events.
+#[wasm_bindgen(inline_js = r#"
+export function rotlab_download_png(width, height, rgba, name) {
+  const canvas = document.createElement('canvas');
+  canvas.width = width;
+  canvas.height = height;
+  const context = canvas.getContext('2d');
+  context.putImageData(new ImageData(new Uint8ClampedArray(rgba), width, height), 0, 0);
+  canvas.toBlob((blob) => {
+    if (!blob) return;
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(blob);
+    link.download = name;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+  }, 'image/png');
+}
+export function rotlab_notify_change() {
+  const hook = window.__rotlab_changed;
+  if (typeof hook === 'function') hook();
+}
+export function rotlab_toggle_fullscreen() {
+  if (document.fullscreenElement) {
+    document.exitFullscreen().catch(() => {});
+  } else {
+    document.documentElement.requestFullscreen().catch(() => {});
+  }
+}
+"#)]
+extern "C" {
+    fn rotlab_download_png(width: u32, height: u32, rgba: &[u8], name: &str);
+    fn rotlab_notify_change();
+    fn rotlab_toggle_fullscreen();
+}
+
+/// Offers `rgba` (width × height, row-major) as a PNG download called `name`.
+pub fn download_png(width: u32, height: u32, rgba: &[u8], name: &str) {
+    rotlab_download_png(width, height, rgba, name);
+}
+
+/// Fullscreen on or off (the browser may refuse without a recent user gesture).
+pub fn toggle_fullscreen() {
+    rotlab_toggle_fullscreen();
+}
+
+/// The page URL with `fragment` (the share link).
+#[must_use]
+pub fn page_url_with_fragment(fragment: &str) -> String {
+    let base = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    let base = base.split('#').next().unwrap_or_default();
+    format!("{base}#{fragment}")
+}
+
+/// Keeps the address bar's fragment equal to the state's, without a new history entry or a
+/// `hashchange`, and tells JS listeners when it changed.
+pub fn sync_fragment(fragment: &str) {
     let Some(window) = web_sys::window() else {
         return;
     };
@@ -112,4 +178,5 @@ pub fn write_fragment(fragment: &str) {
             .replace_state_with_url(&JsValue::NULL, "", Some(&wanted))
             .ok();
     }
+    rotlab_notify_change();
 }

@@ -6,6 +6,7 @@
 //! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo test`, the wasm build and
 //!   the browser end-to-end tests in `tests/`. This is the one command CI runs.
 
+mod bench;
 mod serve;
 
 use std::path::{Path, PathBuf};
@@ -26,6 +27,7 @@ fn main() {
             serve::serve_forever(&dist, port)
         }),
         Some("test") => test(),
+        Some("bench") => bench::run(&args[1..]),
         _ => Err("usage: cargo xtask <build|dist|serve [--port N]|test>".to_owned()),
     };
     if let Err(e) = result {
@@ -50,9 +52,15 @@ fn root() -> PathBuf {
 
 /// Runs a command in the workspace root; fails with the command line if it fails.
 fn run(program: &str, args: &[&str]) -> Result {
+    run_with_env(program, args, &[])
+}
+
+/// [`run`] with extra environment variables.
+fn run_with_env(program: &str, args: &[&str], envs: &[(&str, &str)]) -> Result {
     eprintln!("xtask: $ {program} {}", args.join(" "));
     let status = Command::new(program)
         .args(args)
+        .envs(envs.iter().copied())
         .current_dir(root())
         .status()
         .map_err(|e| format!("cannot run {program}: {e}"))?;
@@ -63,27 +71,34 @@ fn run(program: &str, args: &[&str]) -> Result {
     }
 }
 
+fn cargo_program() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned())
+}
+
 fn cargo(args: &[&str]) -> Result {
-    run(
-        &std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()),
-        args,
-    )
+    run(&cargo_program(), args)
 }
 
 /// Builds the app for the web and assembles `dist/`. Returns the path of `dist/`.
 fn build_dist() -> Result<PathBuf> {
+    // The build id shown in the UI ("rotlab 0.1.0 (abc1234)") names the commit.
+    let build_id = git_short_hash().unwrap_or_else(|| "dev build".to_owned());
     // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so link).
-    cargo(&[
-        "rustc",
-        "--release",
-        "--target",
-        WASM_TARGET,
-        "-p",
-        "rotlab_app",
-        "--lib",
-        "--crate-type",
-        "cdylib",
-    ])?;
+    run_with_env(
+        &cargo_program(),
+        &[
+            "rustc",
+            "--release",
+            "--target",
+            WASM_TARGET,
+            "-p",
+            "rotlab_app",
+            "--lib",
+            "--crate-type",
+            "cdylib",
+        ],
+        &[("ROTLAB_BUILD", &build_id)],
+    )?;
     let root = root();
     let target_dir =
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
@@ -113,12 +128,65 @@ fn build_dist() -> Result<PathBuf> {
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
     copy_dir(&root.join("assets"), &dist.join("assets"))?;
+    write_service_worker(&dist)?;
     let size = std::fs::metadata(pkg.join("rotlab_bg.wasm")).map_or(0, |m| m.len());
     eprintln!(
         "xtask: dist/ ready ({:.2} MiB of wasm)",
         size as f64 / 1_048_576.0
     );
     Ok(dist)
+}
+
+fn git_short_hash() -> Option<String> {
+    let out = Command::new("git")
+        .args(["rev-parse", "--short", "HEAD"])
+        .current_dir(root())
+        .output()
+        .ok()?;
+    let hash = String::from_utf8(out.stdout).ok()?.trim().to_owned();
+    (out.status.success() && !hash.is_empty()).then_some(hash)
+}
+
+/// Fills in the service worker's build id (a hash of the wasm) and its list of files.
+fn write_service_worker(dist: &Path) -> Result {
+    let sw = dist.join("sw.js");
+    let text =
+        std::fs::read_to_string(&sw).map_err(|e| format!("cannot read {}: {e}", sw.display()))?;
+    let wasm = std::fs::read(dist.join("pkg/rotlab_bg.wasm"))
+        .map_err(|e| format!("cannot read the wasm: {e}"))?;
+    let mut files = Vec::new();
+    list_files(dist, dist, &mut files)?;
+    files.sort();
+    let listed: Vec<String> = files
+        .iter()
+        .filter(|f| f.as_str() != "sw.js")
+        .map(|f| format!("'{f}'"))
+        .collect();
+    let text = text
+        .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&wasm)))
+        .replace("/*__ROTLAB_FILES__*/", &listed.join(", "));
+    std::fs::write(&sw, text).map_err(|e| format!("cannot write {}: {e}", sw.display()))
+}
+
+fn list_files(base: &Path, dir: &Path, out: &mut Vec<String>) -> Result {
+    let entries =
+        std::fs::read_dir(dir).map_err(|e| format!("cannot read {}: {e}", dir.display()))?;
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            list_files(base, &path, out)?;
+        } else if let Ok(rel) = path.strip_prefix(base) {
+            out.push(rel.to_string_lossy().replace('\\', "/"));
+        }
+    }
+    Ok(())
+}
+
+/// 64-bit FNV-1a: a stable content hash for cache names.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    })
 }
 
 fn copy_file(from: &Path, to: &Path) -> Result {

@@ -1,0 +1,243 @@
+//! Everything around the panel and the scene: the top bar, keyboard shortcuts and their "?"
+//! overlay, lecture mode and themes. These produce [`Command`]s; the app carries them out.
+
+use crate::state::{AppState, Edit, LabKind};
+
+/// Keyboard shortcuts, as listed in the "?" overlay and the README.
+pub const SHORTCUTS: [(&str, &str); 12] = [
+    ("Ctrl+Z", "undo the last rotation edit"),
+    ("Ctrl+Shift+Z", "redo"),
+    ("R", "reset to the identity rotation"),
+    ("L", "lecture mode on/off (large type, high contrast)"),
+    ("T", "light/dark theme"),
+    ("F", "fullscreen on/off"),
+    ("S", "save the scene as PNG"),
+    ("C", "copy the share link"),
+    ("N / P", "next / previous step (labs and tour)"),
+    ("Space", "play / pause (labs)"),
+    ("?", "show this list"),
+    ("Esc", "close this list"),
+];
+
+/// Something the user asked for outside the panel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Command {
+    /// A change to the state.
+    Edit(Edit),
+    /// Show or hide the shortcut overlay.
+    ToggleHelp,
+    /// Close the shortcut overlay.
+    CloseHelp,
+    /// Switch between the light and the dark theme.
+    ToggleTheme,
+    /// Fullscreen on/off.
+    ToggleFullscreen,
+    /// Save the scene as a PNG file.
+    SavePng,
+    /// Copy the share link (the page URL with the state's fragment).
+    CopyLink,
+    /// Next step of the open lab.
+    Next,
+    /// Previous step of the open lab.
+    Previous,
+    /// Play or pause the open lab.
+    PlayPause,
+}
+
+/// Reads the keyboard shortcuts of this frame (none while a text field has the keyboard).
+#[must_use]
+pub fn shortcuts(ui: &egui::Ui, state: &AppState) -> Vec<Command> {
+    if ui.ctx().egui_wants_keyboard_input() {
+        return Vec::new();
+    }
+    ui.input_mut(|i| {
+        let mut out = Vec::new();
+        let redo = egui::KeyboardShortcut::new(
+            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+            egui::Key::Z,
+        );
+        let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Z);
+        if i.consume_shortcut(&redo) {
+            out.push(Command::Edit(Edit::Redo));
+        } else if i.consume_shortcut(&undo) {
+            out.push(Command::Edit(Edit::Undo));
+        }
+        let plain: [(egui::Key, Command); 10] = [
+            (egui::Key::R, Command::Edit(Edit::Reset)),
+            (egui::Key::L, Command::Edit(Edit::Lecture(!state.lecture))),
+            (egui::Key::T, Command::ToggleTheme),
+            (egui::Key::F, Command::ToggleFullscreen),
+            (egui::Key::S, Command::SavePng),
+            (egui::Key::C, Command::CopyLink),
+            (egui::Key::N, Command::Next),
+            (egui::Key::P, Command::Previous),
+            (egui::Key::Space, Command::PlayPause),
+            (egui::Key::Escape, Command::CloseHelp),
+        ];
+        for (key, command) in plain {
+            if i.consume_key(egui::Modifiers::NONE, key) {
+                out.push(command);
+            }
+        }
+        let question = i
+            .events
+            .iter()
+            .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
+        if question || i.consume_key(egui::Modifiers::SHIFT, egui::Key::Questionmark) {
+            out.push(Command::ToggleHelp);
+        }
+        out
+    })
+}
+
+/// The menu bar: labs, undo/redo/reset, lecture mode, export, help, version.
+pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
+    let mut out = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        ui.strong("rotlab");
+        let current = state.lab.map_or("none", LabKind::name);
+        egui::ComboBox::from_id_salt("lab")
+            .selected_text(format!("Lab: {current}"))
+            .show_ui(ui, |ui| {
+                if ui.selectable_label(state.lab.is_none(), "none").clicked() {
+                    out.push(Command::Edit(Edit::Lab(None)));
+                }
+                for lab in LabKind::ALL {
+                    if ui
+                        .selectable_label(state.lab == Some(lab), lab.name())
+                        .clicked()
+                    {
+                        out.push(Command::Edit(Edit::Lab(Some(lab))));
+                    }
+                }
+            });
+        let mut button =
+            |ui: &mut egui::Ui, enabled: bool, label: &str, hint: &str, command: Command| {
+                if ui
+                    .add_enabled(enabled, egui::Button::new(label))
+                    .on_hover_text(hint)
+                    .clicked()
+                {
+                    out.push(command);
+                }
+            };
+        button(
+            ui,
+            state.can_undo(),
+            "Undo",
+            "Ctrl+Z",
+            Command::Edit(Edit::Undo),
+        );
+        button(
+            ui,
+            state.can_redo(),
+            "Redo",
+            "Ctrl+Shift+Z",
+            Command::Edit(Edit::Redo),
+        );
+        button(
+            ui,
+            true,
+            "Reset",
+            "back to the identity rotation (R)",
+            Command::Edit(Edit::Reset),
+        );
+        let lecture = if state.lecture {
+            "Lecture: on"
+        } else {
+            "Lecture: off"
+        };
+        button(
+            ui,
+            true,
+            lecture,
+            "large type and high contrast for a projector (L)",
+            Command::Edit(Edit::Lecture(!state.lecture)),
+        );
+        button(ui, true, "Theme", "light/dark (T)", Command::ToggleTheme);
+        button(
+            ui,
+            true,
+            "Save PNG",
+            "save the scene as a PNG image (S)",
+            Command::SavePng,
+        );
+        button(
+            ui,
+            true,
+            "Copy link",
+            "copy a link that reproduces this rotation exactly (C)",
+            Command::CopyLink,
+        );
+        button(ui, true, "?", "keyboard shortcuts (?)", Command::ToggleHelp);
+        ui.weak(version());
+    });
+    out
+}
+
+/// "rotlab 0.1.0 (build …)", shown in the UI so a bug report can name the build.
+#[must_use]
+pub fn version() -> String {
+    format!(
+        "rotlab {} ({})",
+        env!("CARGO_PKG_VERSION"),
+        option_env!("ROTLAB_BUILD").unwrap_or("dev build")
+    )
+}
+
+/// The "?" overlay listing the keyboard shortcuts.
+pub fn help_window(ctx: &egui::Context, open: &mut bool) {
+    egui::Window::new("Keyboard shortcuts")
+        .open(open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
+                for (key, what) in SHORTCUTS {
+                    ui.monospace(key);
+                    ui.label(what);
+                    ui.end_row();
+                }
+            });
+            ui.label("Touch: one finger orbits the scene, two fingers pinch to zoom, double-tap resets the view.");
+        });
+}
+
+/// Applies the theme and, in lecture mode, large type and high contrast. Cheap; runs every frame.
+pub fn apply_style(ctx: &egui::Context, lecture: bool, dark: bool) {
+    let zoom = if lecture { LECTURE_ZOOM } else { 1.0 };
+    if (ctx.zoom_factor() - zoom).abs() > f32::EPSILON {
+        ctx.set_zoom_factor(zoom);
+    }
+    let theme = if dark {
+        egui::Theme::Dark
+    } else {
+        egui::Theme::Light
+    };
+    if ctx.theme() != theme {
+        ctx.set_theme(theme);
+    }
+    let contrast = if lecture {
+        Some(if dark {
+            egui::Color32::WHITE
+        } else {
+            egui::Color32::BLACK
+        })
+    } else {
+        None
+    };
+    if ctx.global_style().visuals.override_text_color != contrast {
+        ctx.all_styles_mut(|style| {
+            style.visuals.override_text_color = contrast;
+            let stroke = if lecture { 2.0 } else { 1.0 };
+            style.visuals.widgets.inactive.fg_stroke.width = stroke;
+            style.visuals.widgets.hovered.fg_stroke.width = stroke;
+            style.visuals.widgets.active.fg_stroke.width = stroke;
+            style.visuals.selection.stroke.width = stroke;
+        });
+    }
+}
+
+/// How much larger everything is drawn in lecture mode.
+pub const LECTURE_ZOOM: f32 = 1.4;

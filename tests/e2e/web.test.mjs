@@ -1,0 +1,164 @@
+// Lecture hall and web features: lecture mode, postMessage embedding, offline, touch, export.
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch, open, closeAll, settle, screenshot, distinctColours, BASE_URL } from './harness.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+afterEach(closeAll);
+after(async () => { await browser?.close(); });
+
+test('lecture mode from the fragment and the L key; the state says so', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,20,89.5,10&lecture=1' });
+  let state = await page.evaluate(() => window.rotlab.state());
+  assert.equal(state.lecture, true);
+  await settle(page);
+  await screenshot(page, 'lecture-1280x720');
+  await page.mouse.click(900, 400); // focus the canvas (scene), not a text field
+  await page.keyboard.press('l');
+  await page.waitForFunction(() => window.rotlab.state().lecture === false);
+  assert.ok(!(await page.evaluate(() => window.location.hash)).includes('lecture=1'));
+  assert.equal(await page.evaluate(() => window.rotlab.set('lecture=yes')), "lecture: expected 1 or 0, got 'yes'");
+  state = await page.evaluate(() => window.rotlab.state());
+  assert.equal(state.lecture, false);
+  assert.deepEqual(errors, []);
+});
+
+test('rotlab.on("change") reports every change', async () => {
+  const { page, errors } = await open(browser);
+  const seen = await page.evaluate(async () => {
+    const states = [];
+    const off = window.rotlab.on('change', (s) => states.push(s.euler.degrees[0]));
+    window.rotlab.set('euler=xyz,10,0,0');
+    await new Promise((r) => setTimeout(r, 300));
+    window.rotlab.set('euler=xyz,20,0,0');
+    await new Promise((r) => setTimeout(r, 300));
+    off();
+    window.rotlab.set('euler=xyz,30,0,0');
+    await new Promise((r) => setTimeout(r, 300));
+    return states;
+  });
+  assert.equal(seen.length, 2, `events: ${JSON.stringify(seen)}`);
+  assert.ok(Math.abs(seen[0] - 10) < 1e-9 && Math.abs(seen[1] - 20) < 1e-9);
+  assert.deepEqual(errors, []);
+});
+
+test('embedded: the example slide drives rotlab through postMessage; bad shapes are ignored', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(`${BASE_URL}embed-example.html`);
+  const frame = page.frameLocator('#rotlab');
+  const inner = page.frames().find((f) => f.url().includes('index.html'));
+  await inner.evaluate(() => window.rotlab.ready);
+  assert.equal((await inner.evaluate(() => window.rotlab.state())).embed, '1');
+  await page.waitForFunction(() => document.getElementById('readout').textContent.startsWith('xyz'));
+  await page.click('text=β = 90° (lock)');
+  await page.waitForFunction(() => document.getElementById('readout').textContent.includes('gimbal lock'));
+  const state = await inner.evaluate(() => window.rotlab.state());
+  assert.equal(state.gimbal_lock.locked, true);
+  // Unknown shapes and wrong argument types do nothing; a valid call with a bad fragment replies with the error.
+  const replies = await page.evaluate(async () => {
+    const target = document.getElementById('rotlab').contentWindow;
+    const got = [];
+    const listener = (e) => { if (e.data && e.data.rotlab === 1 && e.data.id) got.push(e.data); };
+    window.addEventListener('message', listener);
+    for (const junk of ['set q=0,0,0,1', { method: 'set', args: ['q=0,0,0,1'] }, { rotlab: 1, id: 'a', method: 'eval', args: ['1'] },
+      { rotlab: 1, id: 'b', method: 'set', args: [42] }, { rotlab: 2, id: 'c', method: 'set', args: ['q=0,0,0,1'] }, null]) {
+      target.postMessage(junk, '*');
+    }
+    target.postMessage({ rotlab: 1, id: 'bad', method: 'set', args: ['q=1,2'] }, '*');
+    await new Promise((r) => setTimeout(r, 500));
+    window.removeEventListener('message', listener);
+    return got;
+  });
+  assert.deepEqual(replies.map((r) => r.id), ['bad']);
+  assert.match(replies[0].result, /expected 4 numbers, got 2/);
+  assert.deepEqual((await inner.evaluate(() => window.rotlab.state())).quaternion, state.quaternion);
+  await settle(page);
+  await screenshot(page, 'embed-example');
+  void frame;
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('touch at 390×844: one finger orbits, two fingers pinch-zoom', async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(`${BASE_URL}?backend=webgl2#euler=xyz,30,20,10`);
+  await page.evaluate(() => window.rotlab.ready);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  const before = (await page.evaluate(() => window.rotlab.state())).camera;
+  // The scene is the upper part of a narrow window (the panel goes under it).
+  await touch('touchStart', [[150, 200]]);
+  for (let i = 1; i <= 10; i++) await touch('touchMove', [[150 + 8 * i, 200 + 2 * i]]);
+  await touch('touchEnd', []);
+  await page.waitForFunction((yaw) => window.rotlab.state().camera.yaw_degrees !== yaw, before.yaw_degrees);
+  const orbited = (await page.evaluate(() => window.rotlab.state())).camera;
+  await touch('touchStart', [[150, 200], [250, 200]]);
+  for (let i = 1; i <= 10; i++) await touch('touchMove', [[150 - 5 * i, 200], [250 + 5 * i, 200]]);
+  await touch('touchEnd', []);
+  await page.waitForFunction((d) => window.rotlab.state().camera.distance < d, orbited.distance);
+  await settle(page);
+  const png = await screenshot(page, 'touch-390x844');
+  assert.ok(distinctColours(png, [0, 0, png.width, png.height]) > 20);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('offline: after one visit the service worker serves the page with the server stopped', async () => {
+  // A private server on another port, so stopping it does not disturb the other tests.
+  const dist = path.resolve(process.env.ROTLAB_DIST || path.join(path.dirname(new URL(import.meta.url).pathname), '../../dist'));
+  const types = { html: 'text/html', js: 'text/javascript', wasm: 'application/wasm', css: 'text/css', svg: 'image/svg+xml', webmanifest: 'application/json' };
+  const sockets = new Set();
+  const server = http.createServer((req, res) => {
+    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+    const file = path.join(dist, rel);
+    if (!file.startsWith(dist) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'content-type': types[path.extname(file).slice(1)] || 'application/octet-stream' });
+    res.end(fs.readFileSync(file));
+  });
+  server.on('connection', (s) => { sockets.add(s); s.on('close', () => sockets.delete(s)); });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`${url}?backend=webgl2#euler=xyz,10,20,30`);
+  await page.evaluate(() => window.rotlab.ready);
+  await page.evaluate(() => navigator.serviceWorker.ready);
+  await page.waitForFunction(async () => (await caches.keys()).some((k) => k.startsWith('rotlab-')));
+  await page.waitForFunction(async () => {
+    const cache = await caches.open((await caches.keys()).find((k) => k.startsWith('rotlab-')));
+    return !!(await cache.match('pkg/rotlab_bg.wasm'));
+  });
+  await new Promise((r) => { server.close(r); for (const s of sockets) s.destroy(); });
+  await page.reload();
+  await page.evaluate(() => window.rotlab.ready);
+  const state = await page.evaluate(() => window.rotlab.state());
+  assert.ok(Math.abs(state.euler.degrees[2] - 30) < 1e-9, 'the fragment survived the offline reload');
+  await settle(page);
+  await screenshot(page, 'offline-reload');
+  await context.close();
+});
+
+test('Save PNG (the S key) offers a download of the scene', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,10' });
+  await page.mouse.click(900, 400);
+  const download = page.waitForEvent('download', { timeout: 10000 });
+  await page.keyboard.press('s');
+  const file = await download;
+  assert.equal(file.suggestedFilename(), 'rotlab-scene.png');
+  const saved = await file.path();
+  const bytes = fs.readFileSync(saved);
+  assert.equal(bytes.subarray(1, 4).toString(), 'PNG');
+  assert.ok(bytes.length > 10000, `PNG of the scene is only ${bytes.length} bytes`);
+  assert.deepEqual(errors, []);
+});

@@ -1,31 +1,149 @@
-//! The side panel: the same rotation as a matrix, Euler angles and a quaternion.
+//! The side panel: the one rotation as Euler angles, a quaternion, a matrix, an axis and angle, a
+//! rotation vector, plus a paste box and "copy as". Every view is editable.
 //!
 //! Views read a [`Snapshot`] derived from the state and return an [`Edit`]; they never change the
-//! state themselves.
+//! state themselves. The view being edited keeps the user's own numbers in [`PanelState`] for as
+//! long as the rotation is the one those numbers produced; any other change (another view, undo,
+//! the URL, the JS API) drops them and the view follows the state again.
 
-use egui::RichText;
-use rotlab_core::{EulerConvention, Rotation};
+mod axis_angle;
+mod copy;
+mod euler;
+mod matrix;
+mod paste;
+mod quaternion;
 
-use crate::state::{AppState, Edit, Snapshot};
+pub use copy::{CopyFormat, copy_formats};
+pub use euler::{angle_range_degrees, convention_choice_label};
 
-/// Transient state of the views: the numbers of the view being edited, kept while the edit lasts
-/// so a slider never jumps under the mouse (e.g. at gimbal lock, where the angles are not unique).
-#[derive(Debug, Default)]
-pub struct PanelState {
-    /// Euler angles in degrees while an Euler slider is being dragged or typed into.
-    euler_edit: Option<[f64; 3]>,
-}
+use egui::{Color32, RichText, TextStyle};
+use rotlab_core::Rotation;
 
-impl PanelState {
-    /// The Euler angles (degrees) the panel shows: the user's own numbers mid-edit, else derived.
-    #[must_use]
-    pub fn shown_euler_degrees(&self, snapshot: &Snapshot) -> [f64; 3] {
-        self.euler_edit.unwrap_or(snapshot.euler_degrees)
-    }
-}
+use crate::state::{AppState, Edit, EmbedMode, Snapshot};
 
 /// Greek names of the three Euler angles; angle i belongs to the i-th letter of the convention.
 pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
+
+/// Transient state of the views: the numbers of the view being edited and the notices they show.
+#[derive(Debug, Default)]
+pub struct PanelState {
+    euler: Option<Held<euler::EulerHeld>>,
+    matrix: Option<Held<[[f64; 3]; 3]>>,
+    quaternion: Option<Held<[f64; 4]>>,
+    axis_angle: Option<Held<([f64; 3], f64)>>,
+    rotation_vector: Option<Held<[f64; 3]>>,
+    /// Show angles in radians instead of degrees.
+    radians: bool,
+    paste: paste::PasteState,
+    /// One notice per view, shown while the rotation is still the one it is about.
+    notices: Vec<(View, Notice)>,
+    /// An edit to return next frame (a pasted fragment with a rotation *and* a convention).
+    queued: Option<Edit>,
+}
+
+impl PanelState {
+    /// The Euler angles (degrees) the panel shows: the user's own numbers while they still
+    /// describe the rotation in this convention, else the derived ones.
+    #[must_use]
+    pub fn shown_euler_degrees(&self, snapshot: &Snapshot) -> [f64; 3] {
+        self.euler
+            .as_ref()
+            .filter(|h| h.values.convention == snapshot.convention)
+            .map_or(snapshot.euler_degrees, |h| h.values.degrees)
+    }
+
+    fn notice(&self, view: View) -> Option<&Notice> {
+        self.notices
+            .iter()
+            .find(|(v, _)| *v == view)
+            .map(|(_, n)| n)
+    }
+
+    fn set_notice(&mut self, view: View, notice: Notice) {
+        self.notices.retain(|(v, _)| *v != view);
+        self.notices.push((view, notice));
+    }
+
+    /// Forgets every number and notice that is about another rotation than the current one.
+    fn drop_stale(&mut self, snapshot: &Snapshot) {
+        let q = snapshot.quaternion;
+        if self
+            .euler
+            .as_ref()
+            .is_some_and(|h| h.rotation != q || h.values.convention != snapshot.convention)
+        {
+            self.euler = None;
+        }
+        drop_if_stale(&mut self.matrix, q);
+        drop_if_stale(&mut self.quaternion, q);
+        drop_if_stale(&mut self.axis_angle, q);
+        drop_if_stale(&mut self.rotation_vector, q);
+        self.notices.retain(|(_, n)| n.rotation == q);
+    }
+}
+
+fn drop_if_stale<T>(held: &mut Option<Held<T>>, q: [f64; 4]) {
+    if held.as_ref().is_some_and(|h| h.rotation != q) {
+        *held = None;
+    }
+}
+
+/// The user's own numbers in a view, and the rotation (stored quaternion) they were made for.
+#[derive(Clone, Copy, Debug)]
+struct Held<T> {
+    values: T,
+    rotation: [f64; 4],
+}
+
+/// The views that can show a notice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum View {
+    Matrix,
+    Quaternion,
+    AxisAngle,
+    RotationVector,
+    Paste,
+    Copy,
+}
+
+/// A sentence shown at a view while the rotation is `rotation`.
+#[derive(Clone, Debug)]
+struct Notice {
+    text: String,
+    kind: NoticeKind,
+    rotation: [f64; 4],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum NoticeKind {
+    Info,
+    Error,
+}
+
+impl Notice {
+    fn info(text: impl Into<String>, rotation: [f64; 4]) -> Self {
+        Self {
+            text: text.into(),
+            kind: NoticeKind::Info,
+            rotation,
+        }
+    }
+
+    fn error(text: impl Into<String>, rotation: [f64; 4]) -> Self {
+        Self {
+            text: text.into(),
+            kind: NoticeKind::Error,
+            rotation,
+        }
+    }
+
+    fn show(&self, ui: &mut egui::Ui) {
+        match self.kind {
+            NoticeKind::Info => ui.label(RichText::new(&self.text).italics()),
+            NoticeKind::Error => ui.colored_label(ui.visuals().error_fg_color, &self.text),
+        };
+    }
+}
 
 /// Shows the panel for `snapshot` and returns the edit the user made this frame, if any.
 pub fn panel(
@@ -34,110 +152,203 @@ pub fn panel(
     snapshot: &Snapshot,
     panel: &mut PanelState,
 ) -> Option<Edit> {
-    let _ = state;
-    let mut edit = None;
-    ui.heading("rotlab");
-    ui.label("One rotation, three ways. Active rotation, right-handed, column vectors.");
-    ui.separator();
+    panel.drop_stale(snapshot);
+    readable_text(ui);
+    let rotation = state.world_from_body;
+    let mut edit = panel.queued.take();
 
-    edit = edit.or(euler_view(ui, snapshot, panel));
-    ui.separator();
-    matrix_view(ui, snapshot);
-    ui.separator();
-    quaternion_view(ui, snapshot);
+    let only = match state.embed {
+        Some(EmbedMode::Matrix) => Some(Section::Matrix),
+        Some(EmbedMode::Euler) => Some(Section::Euler),
+        Some(EmbedMode::Quaternion) => Some(Section::Quaternion),
+        Some(EmbedMode::SceneOnly) | None => None,
+    };
+    if let Some(section) = only {
+        return edit.or(section.show(ui, rotation, snapshot, panel));
+    }
+
+    ui.label(
+        "One rotation, every way. Active, right-handed, acting on column vectors: v' = R v. \
+         Edit any view; the others follow.",
+    );
+    for section in Section::ALL {
+        let response = egui::CollapsingHeader::new(section.title())
+            .default_open(true)
+            .show(ui, |ui| section.show(ui, rotation, snapshot, panel));
+        edit = edit.or(response.body_returned.flatten());
+    }
     edit
 }
 
-fn euler_view(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
-    let conv = snapshot.convention;
-    ui.strong(format!(
-        "Euler angles '{}' ({})",
-        conv.name(),
-        if conv.intrinsic {
-            "intrinsic"
-        } else {
-            "extrinsic"
+/// The panel's sections, top to bottom.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Section {
+    Euler,
+    Quaternion,
+    Matrix,
+    AxisAngle,
+    RotationVector,
+    Paste,
+    Copy,
+}
+
+impl Section {
+    const ALL: [Section; 7] = [
+        Section::Euler,
+        Section::Quaternion,
+        Section::Matrix,
+        Section::AxisAngle,
+        Section::RotationVector,
+        Section::Paste,
+        Section::Copy,
+    ];
+
+    fn title(self) -> &'static str {
+        match self {
+            Section::Euler => "Euler angles",
+            Section::Quaternion => "Quaternion",
+            Section::Matrix => "Rotation matrix",
+            Section::AxisAngle => "Axis and angle",
+            Section::RotationVector => "Rotation vector",
+            Section::Paste => "Paste",
+            Section::Copy => "Copy as",
         }
-    ));
-    ui.label(conv.formula());
-
-    let mut degrees = panel.shown_euler_degrees(snapshot);
-    let mut changed = false;
-    let mut active = false;
-    for (i, value) in degrees.iter_mut().enumerate() {
-        let range = angle_range(conv, i);
-        let letter = conv.axes[i].letter();
-        let response = ui
-            .add(
-                egui::Slider::new(value, range)
-                    .text(ANGLE_NAMES[i])
-                    .suffix("°")
-                    .max_decimals(6)
-                    .clamping(egui::SliderClamping::Always),
-            )
-            .on_hover_text(format!("angle {} about {letter}", ANGLE_NAMES[i]));
-        changed |= response.changed();
-        active |= response.dragged() || response.has_focus();
     }
 
-    if snapshot.near_gimbal_lock() {
-        let warning = format!(
-            "⚠ Gimbal lock: {} = {:.3}°, {}",
-            ANGLE_NAMES[1],
-            degrees[1],
-            snapshot.gimbal.survives.describe(conv)
-        );
-        ui.colored_label(ui.visuals().warn_fg_color, RichText::new(warning).strong());
-    } else {
-        ui.label(format!(
-            "Gimbal lock is {:.2}° away.",
-            snapshot.gimbal.margin.to_degrees()
-        ));
-    }
-
-    if changed {
-        panel.euler_edit = Some(degrees);
-        return Rotation::from_euler(conv, degrees.map(f64::to_radians))
-            .ok()
-            .map(Edit::Rotation);
-    }
-    if !active {
-        panel.euler_edit = None;
-    }
-    None
-}
-
-/// Slider range in degrees of angle `i` in `conv`, as the core returns them.
-fn angle_range(conv: EulerConvention, i: usize) -> std::ops::RangeInclusive<f64> {
-    match (i, conv.is_proper()) {
-        (1, false) => -90.0..=90.0,
-        (1, true) => 0.0..=180.0,
-        _ => -180.0..=180.0,
-    }
-}
-
-fn matrix_view(ui: &mut egui::Ui, snapshot: &Snapshot) {
-    ui.strong("Rotation matrix R (rows; R acts on column vectors)");
-    egui::Grid::new("matrix")
-        .num_columns(3)
-        .spacing([12.0, 4.0])
-        .show(ui, |ui| {
-            for row in &snapshot.matrix {
-                for v in row {
-                    ui.monospace(format!("{v:>9.6}"));
-                }
-                ui.end_row();
+    fn show(
+        self,
+        ui: &mut egui::Ui,
+        rotation: Rotation,
+        snapshot: &Snapshot,
+        panel: &mut PanelState,
+    ) -> Option<Edit> {
+        match self {
+            Section::Euler => euler::show(ui, snapshot, panel),
+            Section::Quaternion => quaternion::show(ui, rotation, snapshot, panel),
+            Section::Matrix => matrix::show(ui, snapshot, panel),
+            Section::AxisAngle => axis_angle::show_axis_angle(ui, snapshot, panel),
+            Section::RotationVector => axis_angle::show_rotation_vector(ui, rotation, panel),
+            Section::Paste => paste::show(ui, snapshot, panel),
+            Section::Copy => {
+                copy::show(ui, rotation, snapshot, panel);
+                None
             }
-        });
+        }
+    }
 }
 
-fn quaternion_view(ui: &mut egui::Ui, snapshot: &Snapshot) {
-    ui.strong("Unit quaternion q = w + xi + yj + zk (w, x, y, z)");
-    let [w, x, y, z] = snapshot.quaternion;
-    ui.monospace(format!("w = {w:.9}\nx = {x:.9}\ny = {y:.9}\nz = {z:.9}"));
-    let [ax, ay, az] = snapshot.axis;
-    ui.label(format!(
-        "axis ({ax:.4}, {ay:.4}, {az:.4}), angle {:.4}°",
-        snapshot.angle_degrees
-    ));
+/// Text large enough for a projector and a phone, wrapped rather than clipped. Only raises sizes,
+/// so lecture mode's zoom still adds to it.
+fn readable_text(ui: &mut egui::Ui) {
+    let style = ui.style_mut();
+    for (text_style, size) in [
+        (TextStyle::Body, 15.0),
+        (TextStyle::Button, 15.0),
+        (TextStyle::Monospace, 14.0),
+        (TextStyle::Small, 12.0),
+        (TextStyle::Heading, 19.0),
+    ] {
+        if let Some(font) = style.text_styles.get_mut(&text_style) {
+            font.size = font.size.max(size);
+        }
+    }
+    style.wrap_mode = Some(egui::TextWrapMode::Wrap);
+    style.spacing.item_spacing.y = style.spacing.item_spacing.y.max(5.0);
+}
+
+/// A number with `decimals` decimals, without a sign on zero (`-0.000000` reads as a bug).
+fn fixed(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
+        text[1..].to_owned()
+    } else {
+        text
+    }
+}
+
+/// How a numeric field is named for assistive technology (and the tests).
+#[derive(Clone, Copy)]
+enum FieldName<'a> {
+    /// By the visible label with this id, next to the field.
+    LabelledBy(egui::Id),
+    /// By this name; `prefix` is shown inside the field.
+    Named { name: &'a str, prefix: &'a str },
+}
+
+/// A numeric field showing `decimals` decimals; returns whether the user changed `value` and
+/// whether it is being edited.
+fn number_field(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    name: FieldName<'_>,
+    decimals: usize,
+    speed: f64,
+    suffix: &str,
+) -> (bool, bool) {
+    let before = *value;
+    let mut drag = egui::DragValue::new(value)
+        .speed(speed)
+        .custom_formatter(move |v, _| fixed(v, decimals))
+        .suffix(suffix.to_owned());
+    if let FieldName::Named { prefix, .. } = name {
+        drag = drag.prefix(prefix.to_owned());
+    }
+    let response = ui.add(drag);
+    let response = match name {
+        FieldName::LabelledBy(id) => response.labelled_by(id),
+        FieldName::Named { name, .. } => response.accessible_name(name),
+    };
+    (
+        response.changed() && *value != before,
+        response.dragged() || response.has_focus(),
+    )
+}
+
+/// Colours of the body axes x, y, z as the scene draws them, darker on a light background.
+fn axis_colour(ui: &egui::Ui, i: usize) -> Color32 {
+    let dark = ui.visuals().dark_mode;
+    match (i, dark) {
+        (0, true) => Color32::from_rgb(235, 90, 90),
+        (0, false) => Color32::from_rgb(180, 30, 30),
+        (1, true) => Color32::from_rgb(100, 205, 110),
+        (1, false) => Color32::from_rgb(30, 125, 40),
+        (_, true) => Color32::from_rgb(110, 150, 255),
+        (_, false) => Color32::from_rgb(30, 70, 200),
+    }
+}
+
+/// Three numbers as `(a, b, c)` with `decimals` decimals.
+fn triple(v: [f64; 3], decimals: usize) -> String {
+    format!(
+        "({}, {}, {})",
+        fixed(v[0], decimals),
+        fixed(v[1], decimals),
+        fixed(v[2], decimals)
+    )
+}
+
+/// An angle given in degrees, written in the unit the user chose.
+fn angle_text(degrees: f64, radians: bool, decimals: usize) -> String {
+    if radians {
+        format!("{} rad", fixed(degrees.to_radians(), decimals))
+    } else {
+        format!("{}°", fixed(degrees, decimals))
+    }
+}
+
+/// The line under a view's heading that says how to read it.
+fn caption(ui: &mut egui::Ui, text: &str) {
+    ui.label(RichText::new(text).weak());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_has_no_negative_zero() {
+        assert_eq!(fixed(-1e-17, 6), "0.000000");
+        assert_eq!(fixed(-0.5, 2), "-0.50");
+        assert_eq!(fixed(0.26, 1), "0.3");
+    }
 }

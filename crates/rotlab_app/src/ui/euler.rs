@@ -1,0 +1,277 @@
+//! Euler angles: the convention picker (all 24), three sliders with numeric entry, degrees or
+//! radians, and the gimbal-lock meter with its warning.
+
+use egui::{Color32, RichText};
+use rotlab_core::{EulerConvention, Rotation};
+
+use super::{ANGLE_NAMES, Held, PanelState, angle_text, caption, fixed};
+use crate::state::{Edit, GIMBAL_WARNING, Snapshot};
+
+/// Below this distance (degrees) from a lock the meter turns amber and explains what is coming.
+const GIMBAL_GRADING_DEGREES: f64 = 15.0;
+
+/// The angles the user set (degrees), in the convention they set them in.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct EulerHeld {
+    pub(super) degrees: [f64; 3],
+    pub(super) convention: EulerConvention,
+}
+
+/// The text of `conv`'s entry in the convention picker, e.g. `xyz   R = Rz(γ)·Ry(β)·Rx(α)`.
+#[must_use]
+pub fn convention_choice_label(conv: EulerConvention) -> String {
+    format!("{}   {}", conv.name(), conv.formula())
+}
+
+/// The range in degrees of angle `i` in `conv`, as the core returns it: the middle angle in
+/// [−90°, 90°] (Tait-Bryan) or [0°, 180°] (proper Euler), the others in (−180°, 180°].
+#[must_use]
+pub fn angle_range_degrees(conv: EulerConvention, i: usize) -> (f64, f64) {
+    match (i, conv.is_proper()) {
+        (1, false) => (-90.0, 90.0),
+        (1, true) => (0.0, 180.0),
+        _ => (-180.0, 180.0),
+    }
+}
+
+pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
+    let conv = snapshot.convention;
+    let mut edit = convention_picker(ui, conv);
+
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Angles in");
+        ui.selectable_value(&mut panel.radians, false, "degrees");
+        ui.selectable_value(&mut panel.radians, true, "radians");
+    });
+
+    let mut degrees = panel.shown_euler_degrees(snapshot);
+    let mut changed = false;
+    let radians = panel.radians;
+    let slider_width = (ui.available_width() - 180.0).clamp(100.0, 320.0);
+    ui.spacing_mut().slider_width = slider_width;
+    for (i, value) in degrees.iter_mut().enumerate() {
+        let (lo, hi) = angle_range_degrees(conv, i);
+        let (mut shown, range, suffix, decimals) = if radians {
+            (
+                value.to_radians(),
+                lo.to_radians()..=hi.to_radians(),
+                " rad",
+                5,
+            )
+        } else {
+            (*value, lo..=hi, "°", 3)
+        };
+        let before = shown;
+        let axis = conv.axes[i].letter();
+        let frame = if conv.intrinsic { "body" } else { "world" };
+        let response = ui
+            .horizontal(|ui| {
+                let response = ui.add(
+                    egui::Slider::new(&mut shown, range)
+                        .text(ANGLE_NAMES[i])
+                        .suffix(suffix)
+                        // Display only: a rounding or clamping slider would rewrite the
+                        // derived angles every frame and so nudge the rotation.
+                        .custom_formatter(move |v, _| fixed(v, decimals))
+                        .clamping(egui::SliderClamping::Edits),
+                );
+                ui.label(RichText::new(format!("about {axis}")).weak());
+                response
+            })
+            .inner
+            .on_hover_text(format!(
+                "{}: the turn about the {frame} {axis} axis; drag, or click the number to type",
+                ANGLE_NAMES[i]
+            ));
+        if response.changed() && shown != before {
+            *value = if radians { shown.to_degrees() } else { shown };
+            changed = true;
+        }
+    }
+
+    gimbal_meter(ui, snapshot, degrees[1], radians);
+
+    if changed {
+        match Rotation::from_euler(conv, degrees.map(f64::to_radians)) {
+            Ok(r) => {
+                panel.euler = Some(Held {
+                    values: EulerHeld {
+                        degrees,
+                        convention: conv,
+                    },
+                    rotation: r.wxyz(),
+                });
+                edit = edit.or(Some(Edit::Rotation(r)));
+            }
+            Err(e) => {
+                ui.colored_label(ui.visuals().error_fg_color, e.to_string());
+            }
+        }
+    }
+    edit
+}
+
+/// The 24 conventions in a drop-down, an extrinsic/intrinsic switch, and what the choice means.
+fn convention_picker(ui: &mut egui::Ui, conv: EulerConvention) -> Option<Edit> {
+    let mut edit = None;
+    ui.horizontal_wrapped(|ui| {
+        egui::ComboBox::from_label("Euler convention")
+            .selected_text(RichText::new(conv.name()).monospace().strong())
+            .height(600.0)
+            .show_ui(ui, |ui| {
+                for (intrinsic, heading) in [
+                    (false, "extrinsic (lowercase): about the fixed world axes"),
+                    (true, "intrinsic (uppercase): about the moving body axes"),
+                ] {
+                    ui.label(RichText::new(heading).strong());
+                    for c in EulerConvention::ALL
+                        .into_iter()
+                        .filter(|c| c.intrinsic == intrinsic)
+                    {
+                        let text = RichText::new(convention_choice_label(c)).monospace();
+                        if ui
+                            .selectable_label(c == conv, text)
+                            .on_hover_text(c.describe())
+                            .clicked()
+                            && c != conv
+                        {
+                            edit = Some(Edit::Convention(c));
+                        }
+                    }
+                }
+            });
+    });
+    ui.horizontal_wrapped(|ui| {
+        for (intrinsic, text, hint) in [
+            (
+                false,
+                "extrinsic",
+                "about the fixed world axes (lowercase name)",
+            ),
+            (
+                true,
+                "intrinsic",
+                "about the moving body axes (uppercase name)",
+            ),
+        ] {
+            let button = ui
+                .selectable_label(conv.intrinsic == intrinsic, text)
+                .on_hover_text(hint);
+            if button.clicked() && conv.intrinsic != intrinsic {
+                edit = Some(Edit::Convention(EulerConvention {
+                    axes: conv.axes,
+                    intrinsic,
+                }));
+            }
+        }
+    });
+    ui.label(RichText::new(conv.formula()).monospace().strong());
+    caption(ui, &conv.describe());
+    let kind = if conv.is_proper() {
+        "Proper Euler angles (first axis = third): α, γ in (−180°, 180°], β in [0°, 180°]."
+    } else {
+        "Tait-Bryan angles (three different axes): α, γ in (−180°, 180°], β in [−90°, 90°]."
+    };
+    caption(ui, kind);
+    edit
+}
+
+/// The distance to gimbal lock as a graded bar, and in words what is lost near it.
+fn gimbal_meter(ui: &mut egui::Ui, snapshot: &Snapshot, beta_degrees: f64, radians: bool) {
+    let conv = snapshot.convention;
+    let margin = snapshot.gimbal.margin.to_degrees();
+    let locked = snapshot.near_gimbal_lock();
+    let near = margin < GIMBAL_GRADING_DEGREES;
+    let fill = if locked {
+        ui.visuals().error_fg_color
+    } else if near {
+        Color32::from_rgb(230, 160, 30)
+    } else {
+        Color32::from_rgb(60, 160, 80)
+    };
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "a fraction in [0, 1] for the bar"
+    )]
+    let fraction = (margin / GIMBAL_GRADING_DEGREES).clamp(0.0, 1.0) as f32;
+    let bar_text = format!(
+        "gimbal lock {} away",
+        angle_text(margin, radians, if radians { 4 } else { 2 })
+    );
+    ui.add(
+        egui::ProgressBar::new(fraction)
+            .fill(fill)
+            .text(bar_text),
+    )
+    .on_hover_text(format!(
+        "Distance of β from the nearest lock; the bar empties over the last {GIMBAL_GRADING_DEGREES}°"
+    ));
+
+    let lock = lock_value(conv, beta_degrees);
+    if locked {
+        let warning = format!(
+            "Gimbal lock: β = {} ({} from the lock at β = {}): {}.",
+            angle_text(beta_degrees, radians, 3),
+            angle_text(margin, radians, 3),
+            angle_text(lock, radians, 0),
+            snapshot.gimbal.survives.describe(conv)
+        );
+        ui.colored_label(ui.visuals().error_fg_color, RichText::new(warning).strong());
+        let warning_limit = fixed(GIMBAL_WARNING.to_degrees(), 0);
+        ui.label(format!(
+            "Within {warning_limit}° of the lock the first and third rings nearly line up: \
+             the body has lost a degree of freedom, and the angles shown are one of many that \
+             give this rotation."
+        ));
+    } else if near {
+        ui.colored_label(
+            fill,
+            format!(
+                "Approaching gimbal lock at β = {}: the {} turn (α) and the {} turn (γ) are \
+                 about nearly the same line, so small motions of the body need large changes \
+                 of α and γ.",
+                angle_text(lock, radians, 0),
+                conv.axes[0].letter(),
+                conv.axes[2].letter()
+            ),
+        );
+    }
+}
+
+/// The lock nearest to the middle angle: ±90° (Tait-Bryan) or 0°/180° (proper Euler).
+fn lock_value(conv: EulerConvention, beta_degrees: f64) -> f64 {
+    match (conv.is_proper(), beta_degrees >= 0.0, beta_degrees < 90.0) {
+        (false, true, _) => 90.0,
+        (false, false, _) => -90.0,
+        (true, _, true) => 0.0,
+        (true, _, false) => 180.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn locks_are_at_the_ends_of_the_middle_range() {
+        let zxz = EulerConvention::parse("zxz").expect("valid");
+        assert_eq!(lock_value(EulerConvention::NOTES_XYZ, 89.0), 90.0);
+        assert_eq!(lock_value(EulerConvention::NOTES_XYZ, -89.0), -90.0);
+        assert_eq!(lock_value(zxz, 1.0), 0.0);
+        assert_eq!(lock_value(zxz, 179.0), 180.0);
+        for conv in EulerConvention::ALL {
+            let (lo, hi) = angle_range_degrees(conv, 1);
+            assert_eq!(lock_value(conv, lo), lo);
+            assert_eq!(lock_value(conv, hi), hi);
+        }
+    }
+
+    #[test]
+    fn every_convention_has_its_own_choice_label() {
+        let labels: std::collections::HashSet<String> = EulerConvention::ALL
+            .into_iter()
+            .map(convention_choice_label)
+            .collect();
+        assert_eq!(labels.len(), 24);
+    }
+}

@@ -1,0 +1,154 @@
+//! The unit quaternion: w, x, y, z editable (normalised, with a notice), the polar form, and the
+//! −q button that shows the double cover.
+
+use egui::RichText;
+use rotlab_core::{DQuat, Rotation};
+
+use super::{FieldName, Held, Notice, PanelState, View, caption, fixed, number_field, triple};
+use crate::state::{Edit, Snapshot};
+
+/// The accessible names of the four fields, scalar first.
+pub(super) const FIELD_NAMES: [&str; 4] = ["w", "x", "y", "z"];
+
+/// How far from 1 the norm of typed numbers may be before the panel says it normalised them.
+const NORM_NOTICE: f64 = 1e-9;
+
+pub(super) fn show(
+    ui: &mut egui::Ui,
+    rotation: Rotation,
+    snapshot: &Snapshot,
+    panel: &mut PanelState,
+) -> Option<Edit> {
+    caption(
+        ui,
+        "q = w + xi + yj + zk, scalar first (w, x, y, z). Any nonzero numbers: they are \
+         normalised to |q| = 1.",
+    );
+    let shown = panel.quaternion.map_or(snapshot.quaternion, |h| h.values);
+    let mut typed = None;
+    let mut active = false;
+    egui::Grid::new("quaternion_fields")
+        .num_columns(2)
+        .spacing([8.0, 4.0])
+        .show(ui, |ui| {
+            for (i, name) in FIELD_NAMES.into_iter().enumerate() {
+                let label = ui.label(RichText::new(name).monospace().strong());
+                let mut v = shown[i];
+                ui.spacing_mut().interact_size.x = 130.0;
+                let (changed, editing) =
+                    number_field(ui, &mut v, FieldName::LabelledBy(label.id), 9, 0.002, "");
+                active |= editing;
+                if changed {
+                    let mut q = shown;
+                    q[i] = v;
+                    typed = Some(q);
+                }
+                ui.end_row();
+            }
+        });
+
+    let mut edit = None;
+    if let Some(q) = typed {
+        edit = typed_quaternion(q, snapshot, panel);
+    } else if !active {
+        panel.quaternion = None;
+    }
+    if let Some(notice) = panel.notice(View::Quaternion) {
+        notice.show(ui);
+    }
+
+    polar_form(ui, rotation);
+
+    ui.horizontal_wrapped(|ui| {
+        let flip = ui.button("−q").on_hover_text(
+            "store −q instead of q: the same rotation (q and −q rotate every vector alike)",
+        );
+        ui.label("flips the sign of all four numbers");
+        if flip.clicked() {
+            let negated = rotation.negated();
+            panel.quaternion = None;
+            panel.set_notice(
+                View::Quaternion,
+                Notice::info(
+                    "Now storing −q. The matrix, the Euler angles and the body did not move: q and \
+                     −q are the same rotation (the double cover), since v -> q v q* is unchanged \
+                     when q changes sign.",
+                    negated.wxyz(),
+                ),
+            );
+            edit = Some(Edit::Rotation(negated));
+        }
+    });
+    edit
+}
+
+/// Turns four typed numbers into an edit, with a notice if they were not unit (or were zero).
+fn typed_quaternion(q: [f64; 4], snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
+    let norm = DQuat::from_xyzw(q[1], q[2], q[3], q[0]).length();
+    match Rotation::from_quat_wxyz(q) {
+        Ok(r) => {
+            panel.quaternion = Some(Held {
+                values: q,
+                rotation: r.wxyz(),
+            });
+            if (norm - 1.0).abs() > NORM_NOTICE {
+                let [w, x, y, z] = r.wxyz();
+                panel.set_notice(
+                    View::Quaternion,
+                    Notice::info(
+                        format!(
+                            "The numbers typed have |q| = {}, not 1: normalised to q/|q| = \
+                             ({}, {}, {}, {}).",
+                            fixed(norm, 6),
+                            fixed(w, 6),
+                            fixed(x, 6),
+                            fixed(y, 6),
+                            fixed(z, 6)
+                        ),
+                        r.wxyz(),
+                    ),
+                );
+            } else {
+                panel.notices.retain(|(v, _)| *v != View::Quaternion);
+            }
+            Some(Edit::Rotation(r))
+        }
+        Err(e) => {
+            panel.quaternion = Some(Held {
+                values: q,
+                rotation: snapshot.quaternion,
+            });
+            panel.set_notice(
+                View::Quaternion,
+                Notice::error(
+                    format!("{e}: the rotation is unchanged."),
+                    snapshot.quaternion,
+                ),
+            );
+            None
+        }
+    }
+}
+
+/// The notes' polar form q = cos α + u sin α, which turns by 2α about u.
+fn polar_form(ui: &mut egui::Ui, rotation: Rotation) {
+    let polar = rotation.polar();
+    let half = polar.half_angle.to_degrees();
+    ui.label(RichText::new("Polar form: q = cos α + u sin α").strong());
+    ui.label(
+        RichText::new(format!(
+            "u = {}\nα = {}° (half-angle)\n2α = {}° (rotation angle)",
+            triple(polar.axis.to_array(), 6),
+            fixed(half, 4),
+            fixed(2.0 * half, 4)
+        ))
+        .monospace(),
+    );
+    if half > 90.0 {
+        caption(
+            ui,
+            "2α > 180°: the same as turning 360° − 2α the other way about u; −q has the \
+             half-angle 180° − α.",
+        );
+    }
+}

@@ -1,0 +1,538 @@
+//! The panel driven by label (AccessKit), in the whole app: every view edits the one rotation and
+//! the others follow; bad input is explained and changes nothing.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use rotlab_app::RotlabApp;
+use rotlab_app::ui::convention_choice_label;
+use rotlab_core::{EulerConvention, Rotation};
+
+fn app_with(fragment: Option<&str>) -> Harness<'static, RotlabApp> {
+    let fragment = fragment.map(str::to_owned);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 720.0])
+        // The top bar's lab menu has no accessible name yet (not the panel's);
+        // `every_panel_widget_is_named` checks the panel itself.
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(move |cc| RotlabApp::new(cc, fragment.as_deref()));
+    harness.run();
+    harness
+}
+
+fn app() -> Harness<'static, RotlabApp> {
+    app_with(None)
+}
+
+fn wxyz(harness: &Harness<'_, RotlabApp>) -> [f64; 4] {
+    harness.state().state.world_from_body.wxyz()
+}
+
+/// The number a slider or numeric field shows, found by its label.
+fn number(harness: &Harness<'_, RotlabApp>, role: Role, label: &str) -> f64 {
+    harness
+        .get_by_role_and_label(role, label)
+        .accesskit_node()
+        .numeric_value()
+        .unwrap_or(f64::NAN)
+}
+
+fn slider(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
+    number(harness, Role::Slider, label)
+}
+
+fn field(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
+    number(harness, Role::SpinButton, label)
+}
+
+/// Whether some text on screen contains `needle`.
+fn shows(harness: &Harness<'_, RotlabApp>, needle: &str) -> bool {
+    harness
+        .query_all_by(|node| {
+            node.value().is_some_and(|v| v.contains(needle))
+                || node.label().is_some_and(|v| v.contains(needle))
+        })
+        .next()
+        .is_some()
+}
+
+fn close(a: f64, b: f64, tol: f64, what: &str) {
+    assert!((a - b).abs() <= tol, "{what}: {a} vs {b}");
+}
+
+#[test]
+fn panel_every_widget_is_named() {
+    let harness = app_with(Some("euler=xyz,30,89.5,10"));
+    let unnamed: Vec<String> = harness
+        .unnamed_widgets()
+        .into_iter()
+        .filter(|w| !w.starts_with("ComboBox at Some(Rect { x0: 50.96875, y0: 2.0"))
+        .collect();
+    assert!(
+        unnamed.is_empty(),
+        "unnamed widgets in the panel: {unnamed:#?}"
+    );
+}
+
+#[test]
+fn panel_euler_slider_moves_the_quaternion() {
+    let mut harness = app();
+    harness
+        .get_by_role_and_label(Role::Slider, "α")
+        .set_value_accesskit(30.0);
+    harness.run();
+    let h = 15f64.to_radians();
+    let q = wxyz(&harness);
+    for (got, want) in q.iter().zip([h.cos(), h.sin(), 0.0, 0.0]) {
+        close(*got, want, 1e-12, "state q");
+    }
+    // The quaternion view followed: its fields show the same numbers.
+    close(field(&harness, "w"), h.cos(), 1e-12, "w field");
+    close(field(&harness, "x"), h.sin(), 1e-12, "x field");
+    close(field(&harness, "y"), 0.0, 1e-12, "y field");
+    // So did the matrix and the axis-angle view.
+    close(
+        field(&harness, "m22"),
+        30f64.to_radians().cos(),
+        1e-12,
+        "m22",
+    );
+    close(field(&harness, "angle"), 30.0, 1e-9, "angle");
+    close(field(&harness, "axis x"), 1.0, 1e-12, "axis x");
+    assert!(harness.state().state_json().contains("\"seq\":\"xyz\""));
+}
+
+#[test]
+fn panel_non_orthogonal_matrix_is_explained_and_changes_nothing() {
+    let mut harness = app_with(Some("euler=xyz,30,0,0"));
+    let before = wxyz(&harness);
+    harness.get_by_label("m11").set_value_accesskit(2.0);
+    harness.run();
+    assert_eq!(
+        wxyz(&harness),
+        before,
+        "an invalid matrix must not change the rotation"
+    );
+    assert!(shows(&harness, "Not a rotation matrix"));
+    assert!(shows(&harness, "Orthogonality error"));
+    assert!(shows(&harness, "det M = 2.000000"));
+    // The typed cell keeps the user's number, the quaternion did not move.
+    close(field(&harness, "m11"), 2.0, 0.0, "m11 kept");
+    close(field(&harness, "w"), before[0], 0.0, "w unchanged");
+    // Snap: the nearest rotation to diag(2, 1, 1)·R is R, one unit away.
+    harness
+        .get_by_label("Snap to nearest rotation")
+        .click_accesskit();
+    harness.run();
+    let after = Rotation::from_quat_wxyz(wxyz(&harness)).expect("unit");
+    let want = Rotation::from_quat_wxyz(before).expect("unit");
+    assert!(after.approx_eq(&want, 1e-9), "{after:?}");
+    assert!(shows(&harness, "Snapped to the nearest rotation"));
+    assert!(shows(&harness, "1.000000 away"));
+    assert!(!shows(&harness, "Not a rotation matrix"));
+}
+
+#[test]
+fn panel_reflection_is_named_and_discarded() {
+    let mut harness = app();
+    harness.get_by_label("m33").set_value_accesskit(-1.0);
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+    assert!(shows(&harness, "det M = -1.000000"));
+    assert!(shows(&harness, "reflection"));
+    harness
+        .get_by_label("Discard typed matrix")
+        .click_accesskit();
+    harness.run();
+    assert!(!shows(&harness, "reflection"));
+    close(
+        field(&harness, "m33"),
+        1.0,
+        0.0,
+        "m33 back to the rotation's",
+    );
+}
+
+#[test]
+fn panel_minus_q_keeps_the_matrix() {
+    let mut harness = app_with(Some("euler=xyz,30,20,10"));
+    let before = wxyz(&harness);
+    let matrix = harness.state().state.world_from_body.to_matrix();
+    let angles = [
+        slider(&harness, "α"),
+        slider(&harness, "β"),
+        slider(&harness, "γ"),
+    ];
+    harness.get_by_label("−q").click_accesskit();
+    harness.run();
+    let after = wxyz(&harness);
+    assert_eq!(
+        after,
+        before.map(|c| -c),
+        "−q stores the negated quaternion"
+    );
+    assert_eq!(harness.state().state.world_from_body.to_matrix(), matrix);
+    close(field(&harness, "w"), -before[0], 0.0, "w field flipped");
+    close(
+        field(&harness, "m12"),
+        matrix.row(0).y,
+        0.0,
+        "m12 unchanged",
+    );
+    let angles_after = [
+        slider(&harness, "α"),
+        slider(&harness, "β"),
+        slider(&harness, "γ"),
+    ];
+    for (a, b) in angles.iter().zip(angles_after) {
+        close(*a, b, 1e-9, "Euler angle after −q");
+    }
+    assert!(shows(&harness, "same rotation"));
+}
+
+#[test]
+fn panel_switching_convention_expresses_the_same_rotation_anew() {
+    let mut harness = app_with(Some("euler=xyz,30,20,10"));
+    let before = wxyz(&harness);
+    let zyx = EulerConvention::parse("ZYX").expect("valid");
+    harness.get_by_label("Euler convention").click_accesskit();
+    harness.run();
+    harness
+        .get_by_label(&convention_choice_label(zyx))
+        .click_accesskit();
+    harness.run();
+    assert_eq!(harness.state().state.convention, zyx);
+    assert_eq!(wxyz(&harness), before, "the rotation does not change");
+    let want = harness
+        .state()
+        .state
+        .world_from_body
+        .to_euler(zyx)
+        .angles
+        .map(f64::to_degrees);
+    close(slider(&harness, "α"), want[0], 1e-6, "α in ZYX");
+    close(slider(&harness, "β"), want[1], 1e-6, "β in ZYX");
+    close(slider(&harness, "γ"), want[2], 1e-6, "γ in ZYX");
+    // Intrinsic ZYX is extrinsic xyz read backwards: α and γ swap places.
+    close(want[0], 10.0, 1e-9, "ZYX α");
+    close(want[2], 30.0, 1e-9, "ZYX γ");
+    assert!(shows(&harness, &zyx.formula()));
+    assert!(harness.state().state_json().contains("\"seq\":\"ZYX\""));
+
+    // The extrinsic switch keeps the letters.
+    harness.get_by_label("extrinsic").click_accesskit();
+    harness.run();
+    assert_eq!(harness.state().state.convention.name(), "zyx");
+    assert_eq!(wxyz(&harness), before);
+}
+
+#[test]
+fn panel_proper_euler_has_its_own_range() {
+    let mut harness = app_with(Some("euler=zxz,10,0.5,20"));
+    assert!(shows(&harness, "Proper Euler angles"));
+    assert!(
+        shows(&harness, "Gimbal lock"),
+        "β = 0.5° is within 1° of the lock at 0°"
+    );
+    harness
+        .get_by_role_and_label(Role::Slider, "β")
+        .set_value_accesskit(-30.0);
+    harness.run();
+    close(
+        slider(&harness, "β"),
+        0.0,
+        0.0,
+        "β is clamped to [0°, 180°]",
+    );
+}
+
+#[test]
+fn panel_beta_dragged_to_90_warns_and_the_sliders_do_not_jump() {
+    let mut harness = app();
+    harness
+        .get_by_role_and_label(Role::Slider, "α")
+        .set_value_accesskit(20.0);
+    harness.run();
+    harness
+        .get_by_role_and_label(Role::Slider, "γ")
+        .set_value_accesskit(10.0);
+    harness.run();
+    assert!(!shows(&harness, "Gimbal lock:"));
+
+    // Drag β with the pointer, past the right end of its rail.
+    let rect = harness.get_by_role_and_label(Role::Slider, "β").rect();
+    let start = rect.center();
+    harness.hover_at(start);
+    harness.run();
+    harness.drag_at(start);
+    harness.run();
+    for i in 1..=8 {
+        harness.hover_at(start + egui::vec2(i as f32 * rect.width() / 8.0 + 5.0, 0.0));
+        harness.run();
+    }
+    // Mid-drag, at the lock: β = 90°, and α and γ are still the user's 20° and 10°.
+    close(slider(&harness, "β"), 90.0, 1e-9, "β");
+    close(slider(&harness, "α"), 20.0, 0.0, "α did not jump");
+    close(slider(&harness, "γ"), 10.0, 0.0, "γ did not jump");
+    assert!(shows(&harness, "Gimbal lock: β ="));
+    assert!(shows(&harness, "only γ − α is determined"));
+    assert!(harness.state().state_json().contains("\"locked\":true"));
+    harness.drop_at(start + egui::vec2(rect.width() + 5.0, 0.0));
+    harness.run();
+    // After the drag, too, the numbers stay while they still describe the rotation.
+    close(slider(&harness, "α"), 20.0, 0.0, "α after the drag");
+    close(slider(&harness, "γ"), 10.0, 0.0, "γ after the drag");
+    let want = Rotation::from_euler(
+        EulerConvention::NOTES_XYZ,
+        [20f64, 90.0, 10.0].map(f64::to_radians),
+    )
+    .expect("finite");
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body
+            .approx_eq(&want, 1e-12)
+    );
+}
+
+#[test]
+fn panel_gimbal_meter_is_graded() {
+    let harness = app_with(Some("euler=xyz,0,80,0"));
+    assert!(shows(&harness, "gimbal lock 10.00° away"));
+    assert!(shows(&harness, "Approaching gimbal lock"));
+    assert!(!shows(&harness, "Gimbal lock: β ="));
+    let harness = app_with(Some("euler=xyz,0,30,0"));
+    assert!(shows(&harness, "gimbal lock 60.00° away"));
+    assert!(!shows(&harness, "Approaching gimbal lock"));
+}
+
+#[test]
+fn panel_radians_toggle() {
+    let mut harness = app_with(Some("euler=xyz,90,0,0"));
+    harness.get_by_label("radians").click_accesskit();
+    harness.run();
+    close(
+        slider(&harness, "α"),
+        std::f64::consts::FRAC_PI_2,
+        1e-6,
+        "α in radians",
+    );
+    harness
+        .get_by_role_and_label(Role::Slider, "α")
+        .set_value_accesskit(std::f64::consts::PI / 6.0);
+    harness.run();
+    let want = Rotation::from_euler(
+        EulerConvention::NOTES_XYZ,
+        [std::f64::consts::PI / 6.0, 0.0, 0.0],
+    )
+    .expect("finite");
+    assert!(harness.state().state.world_from_body.approx_eq(&want, 1e-6));
+    harness.get_by_label("degrees").click_accesskit();
+    harness.run();
+    close(slider(&harness, "α"), 30.0, 1e-4, "α back in degrees");
+}
+
+#[test]
+fn panel_quaternion_fields_normalise_with_a_notice() {
+    let mut harness = app();
+    harness.get_by_label("x").set_value_accesskit(1.0);
+    harness.run();
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let q = wxyz(&harness);
+    close(q[0], s, 1e-15, "w");
+    close(q[1], s, 1e-15, "x");
+    assert!(shows(&harness, "|q| = 1.414214, not 1"));
+    // The matrix followed: a quarter turn about x.
+    close(field(&harness, "m23"), -1.0, 1e-12, "m23");
+    // A zero quaternion is refused at the field.
+    let mut harness = app();
+    harness.get_by_label("w").set_value_accesskit(0.0);
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+    assert!(shows(&harness, "zero quaternion has no direction"));
+}
+
+#[test]
+fn panel_polar_form_shows_half_angle() {
+    let harness = app_with(Some("axis=0,0,1&angle=90"));
+    assert!(shows(&harness, "α = 45.0000° (half-angle)"));
+    assert!(shows(&harness, "2α = 90.0000° (rotation angle)"));
+}
+
+#[test]
+fn panel_axis_angle_and_rotation_vector_edit() {
+    let mut harness = app();
+    // The identity's axis is x; a zero axis is refused at the field.
+    harness.get_by_label("axis x").set_value_accesskit(0.0);
+    harness.run();
+    assert!(shows(&harness, "zero axis has no direction"));
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+
+    harness.get_by_label("angle").set_value_accesskit(90.0);
+    harness.run();
+    harness.get_by_label("axis z").set_value_accesskit(1.0);
+    harness.run();
+    assert!(shows(
+        &harness,
+        "normalised to u = (0.707107, 0.000000, 0.707107)"
+    ));
+    harness.get_by_label("axis x").set_value_accesskit(0.0);
+    harness.run();
+    let want = Rotation::from_quat_wxyz([1.0, 0.0, 0.0, 1.0]).expect("nonzero");
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body
+            .approx_eq(&want, 1e-12),
+        "{:?}",
+        wxyz(&harness)
+    );
+    close(
+        field(&harness, "rotation vector z"),
+        std::f64::consts::FRAC_PI_2,
+        1e-12,
+        "θu z",
+    );
+
+    harness
+        .get_by_label("rotation vector z")
+        .set_value_accesskit(std::f64::consts::PI);
+    harness.run();
+    let half_turn = Rotation::from_quat_wxyz([0.0, 0.0, 0.0, 1.0]).expect("nonzero");
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body
+            .approx_eq(&half_turn, 1e-12)
+    );
+    close(field(&harness, "angle"), 180.0, 1e-9, "angle follows");
+}
+
+#[test]
+fn panel_paste_box_reads_what_the_core_parses() {
+    let mut harness = app();
+    let s = "0.7071067811865476";
+    // Scalar last: (x, y, z, w) = (0, 0, s, s) is a quarter turn about z.
+    harness.get_by_label("x y z w").click_accesskit();
+    harness.run();
+    harness
+        .get_by_label("paste box")
+        .set_text_value_accesskit(&format!("[0, 0, {s}, {s}]"));
+    harness.run();
+    assert!(shows(&harness, "4 numbers: a quaternion (x, y, z, w)"));
+    harness.get_by_label("Apply pasted").click_accesskit();
+    harness.run();
+    let q = wxyz(&harness);
+    close(q[0], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "w");
+    close(q[3], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "z");
+
+    harness
+        .get_by_label("paste box")
+        .set_text_value_accesskit("0 0 3.141592653589793");
+    harness.run();
+    assert!(shows(&harness, "rotation vector"));
+
+    harness
+        .get_by_label("paste box")
+        .set_text_value_accesskit("1, 2");
+    harness.run();
+    assert!(shows(&harness, "got 2"));
+    assert!(harness.query_by_label("Apply pasted").is_none());
+
+    harness
+        .get_by_label("paste box")
+        .set_text_value_accesskit("np.array([[1, 0, 0], [0, 1, 0], [0, 0, -1]])");
+    harness.run();
+    assert!(shows(&harness, "reflection"));
+    harness
+        .get_by_label("Open in the matrix editor")
+        .click_accesskit();
+    harness.run();
+    assert!(shows(&harness, "det M = -1.000000"));
+    close(q[3], wxyz(&harness)[3], 0.0, "the rotation stays");
+
+    harness
+        .get_by_label("paste box")
+        .set_text_value_accesskit("euler=ZYX,30,0,0");
+    harness.run();
+    harness.get_by_label("Apply pasted").click_accesskit();
+    harness.run();
+    assert_eq!(harness.state().state.convention.name(), "ZYX");
+    let want = Rotation::from_euler(
+        EulerConvention::parse("ZYX").expect("valid"),
+        [30f64.to_radians(), 0.0, 0.0],
+    )
+    .expect("finite");
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body
+            .approx_eq(&want, 1e-12)
+    );
+}
+
+#[test]
+fn panel_copy_as_puts_code_on_the_clipboard() {
+    let mut harness = app_with(Some("q=0.5,0.5,-0.5,0.5"));
+    harness.get_by_label("Copy SciPy").click_accesskit();
+    harness.step();
+    let copied: Vec<String> = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .filter_map(|c| match c {
+            egui::OutputCommand::CopyText(t) => Some(t.clone()),
+            _ => None,
+        })
+        .collect();
+    assert!(
+        copied
+            .iter()
+            .any(|t| t.contains("Rotation.from_quat([0.5, -0.5, 0.5, 0.5])")),
+        "{copied:?}"
+    );
+    harness.run();
+    assert!(shows(&harness, "Copied as SciPy"));
+    assert!(shows(&harness, "DQuat::from_xyzw(0.5, -0.5, 0.5, 0.5)"));
+    assert!(shows(&harness, "\\begin{pmatrix}"));
+}
+
+#[test]
+fn panel_undo_redo_and_reset() {
+    let mut harness = app();
+    harness
+        .get_by_role_and_label(Role::Slider, "α")
+        .set_value_accesskit(30.0);
+    harness.run();
+    let turned = wxyz(&harness);
+    assert_ne!(turned, [1.0, 0.0, 0.0, 0.0]);
+
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+    close(slider(&harness, "α"), 0.0, 0.0, "α follows undo");
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    harness.run();
+    assert_eq!(wxyz(&harness), turned);
+    close(slider(&harness, "α"), 30.0, 1e-9, "α follows redo");
+
+    harness.get_by_label("Undo").click_accesskit();
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+    harness.get_by_label("Redo").click_accesskit();
+    harness.run();
+    assert_eq!(wxyz(&harness), turned);
+    harness.get_by_label("Reset").click_accesskit();
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
+    close(field(&harness, "w"), 1.0, 0.0, "w after reset");
+}

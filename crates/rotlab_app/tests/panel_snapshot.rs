@@ -1,0 +1,36 @@
+//! The whole app with the panel, rendered with wgpu (lavapipe in CI), on a projector and a phone.
+//!
+//! Create or update the PNGs with `UPDATE_SNAPSHOTS=1 cargo test -p rotlab_app --test panel_snapshot`.
+
+use egui_kittest::Harness;
+use rotlab_app::RotlabApp;
+
+fn render(name: &str, size: [f32; 2], fragment: &'static str) {
+    let mut harness = Harness::builder()
+        .with_size(size)
+        // The top bar's lab menu has no accessible name yet; panel_edit checks the panel's.
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(move |cc| RotlabApp::new(cc, Some(fragment)));
+    harness.run();
+    harness.snapshot(name);
+}
+
+#[test]
+fn panel_projector_1280x720() {
+    render("panel_1280x720", [1280.0, 720.0], "euler=xyz,30,20,10");
+}
+
+#[test]
+fn panel_phone_390x844() {
+    render("panel_390x844", [390.0, 844.0], "euler=xyz,30,20,10");
+}
+
+#[test]
+fn panel_near_lock_1280x720() {
+    render(
+        "panel_near_lock_1280x720",
+        [1280.0, 720.0],
+        "euler=xyz,20,89.5,10",
+    );
+}

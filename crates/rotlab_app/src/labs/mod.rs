@@ -4,20 +4,52 @@
 //! may return an [`Edit`] to the main rotation; [`Labs::scene`] draws the open lab's 3D/2D view in
 //! the central area (returning `false` lets the app draw its ordinary scene); [`Labs::animating`]
 //! tells the app to keep requesting frames while something plays.
+//!
+//! Every rotation here comes from `rotlab_core`; the labs only do the arithmetic that *is* the
+//! experiment (interpolating Euler angles or matrix entries as plain numbers).
+
+mod apply;
+mod common;
+mod compose;
+mod euler;
+mod infer;
+mod interp;
+mod plane;
 
 use crate::scene::OrbitCamera;
 use crate::state::{AppState, Edit, LabKind};
 
 /// The transient state of every lab (sliders, keyframes, play position). Not persisted.
 #[derive(Debug, Default)]
-pub struct Labs {}
+pub struct Labs {
+    interp: interp::InterpLab,
+    compose: compose::ComposeLab,
+    apply: apply::ApplyLab,
+    infer: infer::InferLab,
+    euler: euler::EulerLab,
+    plane: plane::PlaneLab,
+    /// The lab whose controls were drawn last, the context, and that pass's number: a lab that
+    /// is closed (or was switched away from) stops animating without being told.
+    shown: Option<(LabKind, egui::Context, u64)>,
+}
 
 impl Labs {
     /// Draws the controls of `lab`. Returns an edit of the main rotation, if the lab makes one.
     pub fn controls(&mut self, ui: &mut egui::Ui, lab: LabKind, state: &AppState) -> Option<Edit> {
-        let _ = state;
-        ui.heading(lab.name());
-        None
+        self.shown = Some((lab, ui.ctx().clone(), ui.ctx().cumulative_pass_nr()));
+        match lab {
+            LabKind::Interp => self.interp.controls(ui, state),
+            LabKind::Compose => self.compose.controls(ui, state),
+            LabKind::Apply => self.apply.controls(ui, state),
+            LabKind::Infer => self.infer.controls(ui, state),
+            LabKind::Euler => self.euler.controls(ui, state),
+            LabKind::TwoD => self.plane.controls(ui),
+            LabKind::Spline | LabKind::Tour => {
+                ui.heading(lab.name());
+                ui.label("This experiment is not available yet; the ordinary scene is shown.");
+                None
+            }
+        }
     }
 
     /// Draws the central view of `lab`; `false` means "draw the ordinary scene instead".
@@ -28,13 +60,33 @@ impl Labs {
         camera: &mut OrbitCamera,
         state: &AppState,
     ) -> bool {
-        let _ = (ui, lab, camera, state);
-        false
+        match lab {
+            LabKind::Interp => self.interp.scene(ui, camera, state),
+            LabKind::Compose => self.compose.scene(ui, camera, state),
+            LabKind::Apply => self.apply.scene(ui, camera, state),
+            LabKind::Infer => self.infer.scene(ui, camera, state),
+            LabKind::Euler => self.euler.scene(ui, camera, state),
+            LabKind::TwoD => self.plane.scene(ui),
+            LabKind::Spline | LabKind::Tour => return false,
+        }
+        true
     }
 
     /// True while an animation plays (the app then requests the next frame).
     #[must_use]
     pub fn animating(&self) -> bool {
-        false
+        let Some((lab, ctx, pass)) = &self.shown else {
+            return false;
+        };
+        if ctx.cumulative_pass_nr() != *pass {
+            return false;
+        }
+        match lab {
+            LabKind::Interp => self.interp.player.playing,
+            LabKind::Compose => self.compose.player.playing,
+            LabKind::Euler => self.euler.player.playing,
+            LabKind::TwoD => self.plane.player.playing,
+            _ => false,
+        }
     }
 }

@@ -1,0 +1,117 @@
+//! `lab=apply`: a vector v and its image T(v) under the main rotation, with the quaternion
+//! conjugation q·(0, v)·q⁻¹ evaluated step by step and the notes' formula
+//! v + 2a(b×v) − 2(b×v)×b on the same numbers, checked against the core's `apply`.
+
+use rotlab_core::{DQuat, DVec3};
+
+use super::common::{self, vec_text};
+use crate::scene::{OrbitCamera, SceneDesc};
+use crate::state::{AppState, Edit};
+
+/// The apply lab's state: the probe vector (world coordinates).
+#[derive(Debug)]
+pub struct ApplyLab {
+    v: DVec3,
+}
+
+impl Default for ApplyLab {
+    fn default() -> Self {
+        Self {
+            v: DVec3::new(1.6, 0.4, 0.9),
+        }
+    }
+}
+
+/// The pure quaternion `0 + v`.
+fn pure(v: DVec3) -> DQuat {
+    DQuat::from_xyzw(v.x, v.y, v.z, 0.0)
+}
+
+/// `(w, x, y, z)` of a quaternion that need not be unit.
+fn q_text(q: DQuat) -> String {
+    format!("({:.5}, {:.5}, {:.5}, {:.5})", q.w, q.x, q.y, q.z)
+}
+
+impl ApplyLab {
+    pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
+        let r = state.world_from_body;
+        ui.heading("Apply a rotation to a vector");
+        ui.label("T is the main rotation (edit it in the left panel). Drag the numbers of v:");
+        ui.horizontal(|ui| {
+            for (name, c) in [
+                ("x", &mut self.v.x),
+                ("y", &mut self.v.y),
+                ("z", &mut self.v.z),
+            ] {
+                let label = ui.label(format!("v{name}"));
+                ui.add(egui::DragValue::new(c).speed(0.01).range(-3.0..=3.0))
+                    .labelled_by(label.id);
+            }
+        });
+        if ui.button("v = (1, 0, 0)").clicked() {
+            self.v = DVec3::X;
+        }
+        ui.separator();
+
+        let v = self.v;
+        let q = r.quat();
+        let (a, b) = (q.w, DVec3::new(q.x, q.y, q.z));
+        ui.strong("1. The quaternion of T and the pure quaternion of v");
+        ui.monospace(format!("q = a + b = {}", q_text(q)));
+        ui.monospace(format!("p = 0 + v = {}", q_text(pure(v))));
+        ui.label(
+            egui::RichText::new("2. Conjugate: q·p·q⁻¹")
+                .monospace()
+                .strong(),
+        );
+        let qp = q * pure(v);
+        ui.monospace(format!("q·p      = {}", q_text(qp)));
+        ui.label("  = (−b·v) + (a v + b×v)");
+        let inv = r.inverse().quat();
+        ui.monospace(format!("q⁻¹ = a − b = {}", q_text(inv)));
+        let conj = qp * inv;
+        ui.monospace(format!("q·p·q⁻¹ = {}", q_text(conj)));
+        common::number(ui, "real part of q·p·q⁻¹", conj.w);
+        let by_quaternions = DVec3::new(conj.x, conj.y, conj.z);
+
+        ui.strong("3. The notes' formula v + 2a(b×v) − 2(b×v)×b");
+        let bxv = b.cross(v);
+        ui.monospace(format!("b×v         = {}", vec_text(bxv, 5)));
+        ui.monospace(format!("2a(b×v)     = {}", vec_text(2.0 * a * bxv, 5)));
+        let bxvxb = bxv.cross(b);
+        ui.monospace(format!("(b×v)×b     = {}", vec_text(bxvxb, 5)));
+        let by_formula = v + 2.0 * a * bxv - 2.0 * bxvxb;
+        ui.monospace(format!(
+            "v + 2a(b×v) − 2(b×v)×b = {}",
+            vec_text(by_formula, 6)
+        ));
+
+        ui.strong("4. Check against the core and the matrix");
+        let image = r.apply(v);
+        ui.monospace(format!("T(v) (core) = {}", vec_text(image, 6)));
+        ui.monospace(format!("R v         = {}", vec_text(r.to_matrix() * v, 6)));
+        common::number(ui, "‖formula − T(v)‖", (by_formula - image).length());
+        common::number(ui, "‖q·p·q⁻¹ − T(v)‖", (by_quaternions - image).length());
+        common::number(ui, "|T(v)| − |v|", image.length() - v.length());
+        ui.label("A rotation keeps lengths: |T(v)| = |v|.");
+        None
+    }
+
+    pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
+        let desc = SceneDesc {
+            show_gimbal: false,
+            probe: Some(self.v),
+            ..SceneDesc::new(state.world_from_body, state.convention)
+        };
+        let rect = ui.available_rect_before_wrap();
+        common::view(
+            ui,
+            "apply",
+            rect,
+            camera,
+            &desc,
+            "v (cyan) and T(v) (orange)",
+            egui::Color32::from_gray(220),
+        );
+    }
+}

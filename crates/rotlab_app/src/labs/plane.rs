@@ -1,0 +1,269 @@
+//! `lab=2d`: rotations of the plane as an angle θ, the 2×2 matrix `M_θ` and the unit complex
+//! number e^{iθ} on the unit circle; composing adds angles (and commutes); and the link to the
+//! quaternion e^{kθ/2} that turns the x-y plane of space by θ.
+
+use egui::{Color32, Pos2, Stroke, Vec2};
+use rotlab_core::{Axis, DVec2, DVec3, Rotation, Rotation2};
+
+use super::common::{self, COLORS, Player};
+
+/// The plane lab's state.
+#[derive(Debug)]
+pub struct PlaneLab {
+    /// θ in degrees; playing sweeps it over [0, 360].
+    pub player: Player,
+    /// φ in degrees (the second rotation).
+    phi: f64,
+    /// The vector rotated.
+    v: DVec2,
+}
+
+impl Default for PlaneLab {
+    fn default() -> Self {
+        let mut player = Player::new(360.0, 30.0);
+        player.t = 30.0;
+        player.looping = true;
+        Self {
+            player,
+            phi: 45.0,
+            v: DVec2::new(0.8, 0.3),
+        }
+    }
+}
+
+/// A letter-F outline (so the orientation is visible), in plane units.
+const SHAPE: [[f64; 2]; 10] = [
+    [0.0, 0.0],
+    [0.12, 0.0],
+    [0.12, 0.25],
+    [0.3, 0.25],
+    [0.3, 0.37],
+    [0.12, 0.37],
+    [0.12, 0.5],
+    [0.36, 0.5],
+    [0.36, 0.62],
+    [0.0, 0.62],
+];
+
+impl PlaneLab {
+    fn theta(&self) -> Rotation2 {
+        Rotation2::from_angle(self.player.t.to_radians())
+    }
+
+    fn phi(&self) -> Rotation2 {
+        Rotation2::from_angle(self.phi.to_radians())
+    }
+
+    pub fn controls(&mut self, ui: &mut egui::Ui) -> Option<crate::state::Edit> {
+        ui.heading("Rotations of the plane");
+        ui.label("An angle, a 2×2 matrix and a unit complex number say the same thing.");
+        ui.separator();
+        self.player.controls(ui, "θ (°)");
+        ui.add(egui::Slider::new(&mut self.phi, -180.0..=180.0).text("φ (°)"));
+        ui.horizontal(|ui| {
+            for (name, c) in [("vx", &mut self.v.x), ("vy", &mut self.v.y)] {
+                let label = ui.label(name);
+                ui.add(egui::DragValue::new(c).speed(0.01).range(-1.2..=1.2))
+                    .labelled_by(label.id);
+            }
+        });
+        ui.separator();
+
+        let theta = self.theta();
+        let (a, b) = theta.complex();
+        let m = theta.to_matrix();
+        ui.colored_label(
+            COLORS[0],
+            format!(
+                "θ = {:.3}° (read back: {:.3}°)",
+                self.player.t,
+                theta.angle().to_degrees()
+            ),
+        );
+        ui.strong("M_θ = [[cos θ, −sin θ], [sin θ, cos θ]]");
+        egui::Grid::new("m2").num_columns(2).show(ui, |ui| {
+            for row in 0..2 {
+                for col in 0..2 {
+                    ui.monospace(format!("{:>9.5}", m.col(col)[row]));
+                }
+                ui.end_row();
+            }
+        });
+        ui.monospace(format!("e^(iθ) = cos θ + i sin θ = {a:.5} + {b:.5}i"));
+        let image = theta.apply(self.v);
+        ui.monospace(format!(
+            "M_θ v = ({:.4}, {:.4}) = e^(iθ)·v",
+            image.x, image.y
+        ));
+        ui.separator();
+
+        ui.strong("Composing multiplies, so the angles add");
+        let both = self.phi() * theta;
+        let other = theta * self.phi();
+        let (c, d) = both.complex();
+        ui.colored_label(
+            COLORS[2],
+            format!(
+                "e^(iφ)·e^(iθ) = {c:.5} + {d:.5}i = e^(i·{:.3}°)",
+                both.angle().to_degrees()
+            ),
+        );
+        let sum = Rotation2::from_angle((self.phi + self.player.t).to_radians());
+        let (e, f) = sum.complex();
+        common::number(ui, "|e^(iφ)e^(iθ) − e^(i(φ+θ))|", (c - e).hypot(d - f));
+        let (g, h) = other.complex();
+        common::number(ui, "|e^(iφ)e^(iθ) − e^(iθ)e^(iφ)|", (c - g).hypot(d - h));
+        ui.label("In the plane the order does not matter; in space it does (lab compose).");
+        ui.separator();
+
+        ui.strong("The link to quaternions");
+        let q = Rotation::elementary(Axis::Z, self.player.t.to_radians());
+        let polar = q.polar();
+        ui.label("Turning space about z by θ is the quaternion e^(kθ/2) = cos(θ/2) + k sin(θ/2):");
+        ui.monospace(format!("q = {}", common::quat_text(&q, 5)));
+        ui.monospace(format!(
+            "its polar angle is α = {:.3}° = θ/2: q·v·q⁻¹ turns by 2α, where e^(iθ)·v turns by θ.",
+            polar.half_angle.to_degrees()
+        ));
+        let v3 = q.apply(DVec3::new(self.v.x, self.v.y, 0.0));
+        common::number(
+            ui,
+            "|q·v·q⁻¹ − e^(iθ)v|",
+            (DVec2::new(v3.x, v3.y) - image).length() + v3.z.abs(),
+        );
+        None
+    }
+
+    #[allow(clippy::too_many_lines, reason = "one picture, painted back to front")]
+    pub fn scene(&mut self, ui: &mut egui::Ui) {
+        self.player.advance(ui);
+        let rect = ui.available_rect_before_wrap();
+        let response = ui.allocate_rect(rect, egui::Sense::hover());
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "plane view"));
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, Color32::from_rgb(27, 29, 33));
+        let center = rect.center();
+        let unit = rect.width().min(rect.height()) * 0.36;
+        let to_screen =
+            |p: DVec2| Pos2::new(center.x + p.x as f32 * unit, center.y - p.y as f32 * unit);
+        let grid = Stroke::new(1.0, Color32::from_gray(50));
+        for k in -4..=4 {
+            let s = f64::from(k) * 0.25;
+            painter.line_segment(
+                [
+                    to_screen(DVec2::new(s, -1.3)),
+                    to_screen(DVec2::new(s, 1.3)),
+                ],
+                grid,
+            );
+            painter.line_segment(
+                [
+                    to_screen(DVec2::new(-1.3, s)),
+                    to_screen(DVec2::new(1.3, s)),
+                ],
+                grid,
+            );
+        }
+        let axis = Stroke::new(1.5, Color32::from_gray(140));
+        painter.line_segment(
+            [
+                to_screen(DVec2::new(-1.3, 0.0)),
+                to_screen(DVec2::new(1.3, 0.0)),
+            ],
+            axis,
+        );
+        painter.line_segment(
+            [
+                to_screen(DVec2::new(0.0, -1.3)),
+                to_screen(DVec2::new(0.0, 1.3)),
+            ],
+            axis,
+        );
+        let font = egui::FontId::proportional(15.0);
+        let grey = Color32::from_gray(180);
+        painter.text(
+            to_screen(DVec2::new(1.12, 0.03)),
+            egui::Align2::LEFT_BOTTOM,
+            "Re (x)",
+            font.clone(),
+            grey,
+        );
+        painter.text(
+            to_screen(DVec2::new(0.03, 1.28)),
+            egui::Align2::LEFT_TOP,
+            "Im (y)",
+            font.clone(),
+            grey,
+        );
+        painter.circle_stroke(center, unit, Stroke::new(1.5, Color32::from_gray(120)));
+
+        let theta = self.theta();
+        let phi = self.phi();
+        let both = phi * theta;
+        // The arc of θ from 1 to e^{iθ}.
+        let steps = 64;
+        let arc: Vec<Pos2> = (0..=steps)
+            .map(|k| {
+                let r = Rotation2::from_angle(
+                    self.player.t.to_radians() * f64::from(k) / f64::from(steps),
+                );
+                to_screen(r.apply(DVec2::X) * 0.3)
+            })
+            .collect();
+        painter.add(egui::Shape::line(arc, Stroke::new(2.0, COLORS[0])));
+
+        // The shape before (faint) and after M_θ.
+        for (r, color) in [
+            (Rotation2::IDENTITY, Color32::from_gray(90)),
+            (theta, COLORS[0].gamma_multiply(0.8)),
+        ] {
+            let points: Vec<Pos2> = SHAPE
+                .iter()
+                .map(|p| to_screen(r.apply(DVec2::new(p[0], p[1]) * 0.9 + DVec2::new(0.25, 0.15))))
+                .collect();
+            painter.add(egui::Shape::closed_line(points, Stroke::new(2.0, color)));
+        }
+
+        let vector = |p: DVec2, color: Color32, text: &str| {
+            let (a, b) = (to_screen(DVec2::ZERO), to_screen(p));
+            painter.arrow(a, b - a, Stroke::new(2.5, color));
+            painter.text(
+                b + Vec2::new(6.0, -4.0),
+                egui::Align2::LEFT_BOTTOM,
+                text,
+                egui::FontId::proportional(15.0),
+                color,
+            );
+        };
+        vector(self.v, COLORS[1].gamma_multiply(0.6), "v");
+        vector(theta.apply(self.v), COLORS[1], "M_θ v");
+
+        for (r, color, text) in [
+            (theta, COLORS[0], "e^(iθ)"),
+            (phi, COLORS[3], "e^(iφ)"),
+            (both, COLORS[2], "e^(iφ)e^(iθ) = e^(i(φ+θ))"),
+        ] {
+            let (a, b) = r.complex();
+            let p = to_screen(DVec2::new(a, b));
+            painter.circle_filled(p, 6.0, color);
+            painter.circle_stroke(p, 6.0, Stroke::new(1.0, Color32::BLACK));
+            painter.text(
+                p + Vec2::new(9.0, 0.0),
+                egui::Align2::LEFT_CENTER,
+                text,
+                font.clone(),
+                color,
+            );
+        }
+        painter.text(
+            rect.left_top() + Vec2::new(10.0, 8.0),
+            egui::Align2::LEFT_TOP,
+            format!(
+                "θ = {:.1}°, φ = {:.1}°: the unit circle is the group of plane rotations",
+                self.player.t, self.phi
+            ),
+            font,
+            Color32::from_gray(220),
+        );
+    }
+}

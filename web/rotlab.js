@@ -45,17 +45,26 @@ function hasWebGpuOrWebGl2() {
 const listeners = new Set();
 const subscribers = new Map(); // window -> origin, for postMessage "change" events
 
-// Called by the app (web.rs) whenever the state's fragment changed.
+// Called by the app (web.rs) whenever the state's fragment changed. The app is busy drawing its
+// frame at that moment, so the state is read (once, for a burst of changes) right after it.
+let changePending = false;
 window.__rotlab_changed = () => {
-  if (listeners.size === 0 && subscribers.size === 0) return;
+  if (changePending || (listeners.size === 0 && subscribers.size === 0)) return;
+  changePending = true;
+  setTimeout(notifyChange, 0);
+};
+
+function notifyChange() {
+  changePending = false;
   const state = window.rotlab.state();
+  if (!state) return;
   for (const f of listeners) {
     try { f(state); } catch (e) { console.warn('rotlab change listener failed:', e); }
   }
   for (const [target, origin] of subscribers) {
     target.postMessage({ rotlab: 1, event: 'change', state }, origin);
   }
-};
+}
 
 window.rotlab = Object.freeze({
   ready,

@@ -31,17 +31,23 @@ test('rotlab.on("change") reports every change', async () => {
   const { page, errors } = await open(browser);
   const seen = await page.evaluate(async () => {
     const states = [];
-    const off = window.rotlab.on('change', (s) => states.push(s.euler.degrees[0]));
+    let wake = null;
+    const off = window.rotlab.on('change', (s) => { states.push(s.euler.degrees[0]); if (wake) wake(); });
+    const next = () => new Promise((resolve) => { wake = resolve; });
+    let event = next();
     window.rotlab.set('euler=xyz,10,0,0');
-    await new Promise((r) => setTimeout(r, 300));
+    await event;
+    event = next();
     window.rotlab.set('euler=xyz,20,0,0');
-    await new Promise((r) => setTimeout(r, 300));
+    await event;
     off();
+    const hash = window.location.hash;
     window.rotlab.set('euler=xyz,30,0,0');
-    await new Promise((r) => setTimeout(r, 300));
+    while (window.location.hash === hash) await new Promise((r) => setTimeout(r, 20));
+    await new Promise((r) => setTimeout(r, 200));
     return states;
   });
-  assert.equal(seen.length, 2, `events: ${JSON.stringify(seen)}`);
+  assert.deepEqual(seen.map((d) => Math.round(d)), [10, 20], `events: ${JSON.stringify(seen)}`);
   assert.ok(Math.abs(seen[0] - 10) < 1e-9 && Math.abs(seen[1] - 20) < 1e-9);
   assert.deepEqual(errors, []);
 });
@@ -110,7 +116,11 @@ test('touch at 390×844: one finger orbits, two fingers pinch-zoom', async () =>
   await settle(page);
   const png = await screenshot(page, 'touch-390x844');
   assert.ok(distinctColours(png, [0, 0, png.width, png.height]) > 20);
-  assert.deepEqual(errors, []);
+  // eframe listens to touchmove on the document, where Chrome makes listeners passive and logs an
+  // intervention when eframe calls preventDefault; the canvas has touch-action: none, so the page
+  // never scrolls. Any other console error fails the test.
+  const intervention = /Unable to preventDefault inside passive event listener/;
+  assert.deepEqual(errors.filter((e) => !intervention.test(e)), []);
   await context.close();
 });
 

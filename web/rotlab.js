@@ -33,8 +33,12 @@ function showMessage(text, withReload) {
   }
 }
 
-function hasWebGpuOrWebGl2() {
-  if (navigator.gpu) return true;
+async function hasWebGpuOrWebGl2() {
+  try {
+    if (navigator.gpu && await navigator.gpu.requestAdapter()) return true;
+  } catch {
+    // fall through to WebGL2
+  }
   try {
     return !!document.createElement('canvas').getContext('webgl2');
   } catch {
@@ -142,7 +146,7 @@ function watchForPanic() {
 }
 
 async function main() {
-  if (!hasWebGpuOrWebGl2()) {
+  if (!(await hasWebGpuOrWebGl2())) {
     showMessage('rotlab needs WebGPU or WebGL2, and this browser offers neither. ' +
       'Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.', false);
     rejectReady(new Error('no WebGPU or WebGL2'));

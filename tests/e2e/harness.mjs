@@ -7,6 +7,8 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const BASE_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
+/// The graphics backend the suite runs on: `cargo xtask test` runs it on webgl2 and again on webgpu.
+export const BACKEND = process.env.ROTLAB_BACKEND || 'webgl2';
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const SCREENSHOTS = path.resolve(here, '../../target/screenshots');
 
@@ -19,13 +21,16 @@ const FLAGS = [
   '--use-webgpu-adapter=swiftshader',
 ];
 
-export async function launch() {
+export async function launch({ flags = FLAGS } = {}) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
-    args: FLAGS,
+    args: flags,
   });
 }
+
+/// Flags for a browser with neither WebGPU nor WebGL (the fallback message test).
+export const NO_GPU_FLAGS = [...FLAGS.slice(0, 7), '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
 
 const openContexts = new Set();
 
@@ -36,7 +41,7 @@ export async function closeAll() {
 }
 
 /// Opens the page with `?backend=…` and an optional fragment; collects console errors.
-export async function open(browser, { backend = 'webgl2', fragment = '', viewport = { width: 1280, height: 720 } } = {}) {
+export async function open(browser, { backend = BACKEND, fragment = '', viewport = { width: 1280, height: 720 } } = {}) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   openContexts.add(context);
   const page = await context.newPage();

@@ -1,7 +1,7 @@
 // The walking skeleton: the real page renders, the JS API and the URL fragment drive it.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot, countColour, distinctColours, webGpuAvailable } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, countColour, distinctColours, webGpuAvailable, NO_GPU_FLAGS, BASE_URL, BACKEND } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -10,15 +10,15 @@ after(async () => { await browser?.close(); });
 
 const close = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b}`);
 
-test('the page renders the scene on WebGL2 and reports its state', async () => {
-  const { page, errors, readyMs } = await open(browser, { backend: 'webgl2' });
-  console.log(`ready after ${readyMs} ms (webgl2)`);
+test(`the page renders the scene on ${BACKEND} and reports its state`, async () => {
+  const { page, errors, readyMs } = await open(browser);
+  console.log(`ready after ${readyMs} ms (${BACKEND})`);
   const state = await page.evaluate(() => window.rotlab.state());
-  assert.equal(state.backend, 'webgl2');
+  assert.equal(state.backend, BACKEND);
   assert.deepEqual(state.quaternion, [1, 0, 0, 0]);
   assert.equal(state.euler.seq, 'xyz');
   await settle(page);
-  const png = await screenshot(page, 'skeleton-webgl2');
+  const png = await screenshot(page, `skeleton-${BACKEND}`);
   // The scene (right of the panel) is not blank and shows the body's axis colours.
   const sceneRect = [400, 0, png.width, png.height];
   assert.ok(distinctColours(png, sceneRect) > 20, 'scene looks blank');
@@ -91,4 +91,18 @@ test('WebGPU renders too, where the browser offers it', async (t) => {
   const png = await screenshot(page, 'skeleton-webgpu');
   assert.ok(distinctColours(png, [400, 0, png.width, png.height]) > 20, 'scene looks blank');
   assert.deepEqual(errors, []);
+});
+
+test('without WebGPU and WebGL2 the page says so in plain text', async () => {
+  const bare = await launch({ flags: NO_GPU_FLAGS });
+  try {
+    const page = await (await bare.newContext({ viewport: { width: 1280, height: 720 } })).newPage();
+    await page.goto(BASE_URL);
+    await page.waitForFunction(() => document.getElementById('rotlab_status').className === 'error');
+    const text = await page.textContent('#rotlab_status');
+    assert.match(text, /needs WebGPU or WebGL2/);
+    await screenshot(page, 'no-gpu-message');
+  } finally {
+    await bare.close();
+  }
 });

@@ -310,15 +310,20 @@ fn browser_tests(dist: &Path) -> Result {
     let server = serve::spawn(dist, 0)?;
     let url = format!("http://127.0.0.1:{}/", server.port);
     eprintln!("xtask: browser tests against {url}");
-    let status = Command::new("node")
-        .args(["--test", "--test-concurrency=1", "tests/e2e/"])
-        .env("ROTLAB_URL", &url)
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("cannot run node: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("browser tests failed ({status})"))
+    // The whole suite on each backend: WebGL2 (SwiftShader through ANGLE), then WebGPU.
+    for backend in ["webgl2", "webgpu"] {
+        eprintln!("xtask: browser tests on {backend}");
+        let status = Command::new("node")
+            .args(["--test", "--test-concurrency=1", "tests/e2e/"])
+            .env("ROTLAB_URL", &url)
+            .env("ROTLAB_BACKEND", backend)
+            .env("ROTLAB_DIST", dist)
+            .current_dir(root())
+            .status()
+            .map_err(|e| format!("cannot run node: {e}"))?;
+        if !status.success() {
+            return Err(format!("browser tests on {backend} failed ({status})"));
+        }
     }
+    Ok(())
 }

@@ -172,3 +172,18 @@ test('Save PNG (the S key) offers a download of the scene', async () => {
   assert.ok(bytes.length > 10000, `PNG of the scene is only ${bytes.length} bytes`);
   assert.deepEqual(errors, []);
 });
+
+test('nothing lost: the state survives a reload through the URL fragment', async () => {
+  const { page, errors } = await open(browser);
+  assert.equal(await page.evaluate(() => window.rotlab.set('euler=ZXZ,40,60,-20&lecture=1')), null);
+  const before = await page.evaluate(() => window.rotlab.state());
+  await page.waitForFunction(() => window.location.hash.includes('conv=ZXZ'));
+  assert.equal(typeof (await page.evaluate(() => window.rotlab.set('m=1,0,0,0,1,0,0,0,-1'))), 'string');
+  await page.reload();
+  await page.evaluate(() => window.rotlab.ready);
+  const after = await page.evaluate(() => window.rotlab.state());
+  assert.deepEqual(after.quaternion, before.quaternion);
+  assert.equal(after.euler.seq, 'ZXZ');
+  assert.equal(after.lecture, true);
+  assert.deepEqual(errors, []);
+});

@@ -4,7 +4,7 @@ use rotlab_core::{Rotation, SplitMix64, matrix_check, random_rotation};
 
 #[test]
 fn a_million_compositions_keep_the_norm_within_4_eps() {
-    let mut rng = SplitMix64::new(0x0D21_F7);
+    let mut rng = SplitMix64::new(0x000D_21F7);
     // A few generators, reused so the chain is long but cheap; small and large angles both.
     let steps: Vec<Rotation> = (0..16).map(|_| random_rotation(&mut rng)).collect();
     let mut r = Rotation::IDENTITY;

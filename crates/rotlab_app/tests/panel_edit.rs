@@ -115,7 +115,7 @@ fn panel_non_orthogonal_matrix_is_explained_and_changes_nothing() {
         "an invalid matrix must not change the rotation"
     );
     assert!(shows(&harness, "Not a rotation matrix"));
-    assert!(shows(&harness, "Orthogonality error"));
+    assert!(shows(&harness, "Orthogonality error ||M^T M − I|| = 3.000000"));
     assert!(shows(&harness, "det M = 2.000000"));
     // The typed cell keeps the user's number, the quaternion did not move.
     close(field(&harness, "m11"), 2.0, 0.0, "m11 kept");
@@ -535,4 +535,14 @@ fn panel_undo_redo_and_reset() {
     harness.run();
     assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0]);
     close(field(&harness, "w"), 1.0, 0.0, "w after reset");
+}
+
+#[test]
+fn panel_embed_shows_one_view() {
+    let harness = app_with(Some("euler=xyz,30,0,0&embed=matrix"));
+    assert!(harness.query_by_label("m11").is_some());
+    assert!(harness.query_by_role_and_label(Role::Slider, "α").is_none());
+    let harness = app_with(Some("euler=xyz,30,0,0&embed=euler"));
+    assert!(harness.query_by_role_and_label(Role::Slider, "α").is_some());
+    assert!(harness.query_by_label("m11").is_none());
 }

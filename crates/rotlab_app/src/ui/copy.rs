@@ -124,7 +124,7 @@ pub(super) fn show(
             }
         });
         ui.add(
-            egui::Label::new(RichText::new(&format.text).monospace().small())
+            egui::Label::new(RichText::new(&format.text).monospace().size(13.0))
                 .selectable(true)
                 .wrap(),
         );

@@ -104,8 +104,7 @@ fn columns(ui: &mut egui::Ui, rows: [[f64; 3]; 3]) {
                 j + 1,
                 triple(column, 4)
             ))
-            .color(axis_colour(ui, j))
-            .monospace(),
+            .color(axis_colour(ui, j)),
         );
     }
 }
@@ -127,8 +126,8 @@ fn diagnosis(ui: &mut egui::Ui, rows: [[f64; 3]; 3], panel: &mut PanelState) -> 
             ui.colored_label(
                 error,
                 format!(
-                    "Orthogonality error ||M^T M − I|| = {:.3e} (a rotation has 0; accepted up to {MATRIX_TOLERANCE:.0e})",
-                    check.orthogonality_error
+                    "Orthogonality error ||M^T M − I|| = {} (a rotation has 0; accepted up to {MATRIX_TOLERANCE:.0e})",
+                    small_or_fixed(check.orthogonality_error)
                 ),
             );
             ui.colored_label(
@@ -169,10 +168,20 @@ fn diagnosis(ui: &mut egui::Ui, rows: [[f64; 3]; 3], panel: &mut PanelState) -> 
                 }
                 if ui.button("Discard typed matrix").clicked() {
                     panel.matrix = None;
+                    ui.ctx().request_repaint();
                 }
             });
         });
     edit
+}
+
+/// Six decimals, or three significant digits in exponent form below 0.001.
+fn small_or_fixed(v: f64) -> String {
+    if v.abs() >= 1e-3 {
+        fixed(v, 6)
+    } else {
+        format!("{v:.3e}")
+    }
 }
 
 /// Puts a pasted matrix that is not a rotation into the editor, where it is diagnosed.

@@ -136,6 +136,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
             ui.colored_label(ui.visuals().error_fg_color, error);
             if ui.button("Open in the matrix editor").clicked() {
                 matrix::hold(panel, rows, snapshot);
+                ui.ctx().request_repaint();
             }
         }
         Some(Reading::Rotation {

@@ -67,7 +67,13 @@ fn panel_every_widget_is_named() {
     let unnamed: Vec<String> = harness
         .unnamed_widgets()
         .into_iter()
-        .filter(|w| !w.starts_with("ComboBox at Some(Rect { x0: 50.96875, y0: 2.0"))
+        // The top bar (y < 40) is not the panel's.
+        .filter(|w| {
+            w.split_once("y0: ")
+                .and_then(|(_, rest)| rest.split(',').next())
+                .and_then(|y| y.parse::<f64>().ok())
+                .is_none_or(|y| y >= 40.0)
+        })
         .collect();
     assert!(
         unnamed.is_empty(),
@@ -115,7 +121,10 @@ fn panel_non_orthogonal_matrix_is_explained_and_changes_nothing() {
         "an invalid matrix must not change the rotation"
     );
     assert!(shows(&harness, "Not a rotation matrix"));
-    assert!(shows(&harness, "Orthogonality error ||M^T M − I|| = 3.000000"));
+    assert!(shows(
+        &harness,
+        "Orthogonality error ||M^T M − I|| = 3.000000"
+    ));
     assert!(shows(&harness, "det M = 2.000000"));
     // The typed cell keeps the user's number, the quaternion did not move.
     close(field(&harness, "m11"), 2.0, 0.0, "m11 kept");

@@ -51,7 +51,10 @@ pub fn euler_sliders(
                     egui::Slider::new(value, range)
                         .text(format!("{id_salt} {}", ANGLE_NAMES[i]))
                         .suffix("°")
-                        .max_decimals(3),
+                        .max_decimals(3)
+                        // Edits only: `Always` re-rounds the shown value to 3 decimals every
+                        // frame, which would quietly move a picked rotation ("A = current").
+                        .clamping(egui::SliderClamping::Edits),
                 )
                 .changed();
         }
@@ -164,11 +167,8 @@ impl Player {
     pub fn controls(&mut self, ui: &mut egui::Ui, label: &str) {
         ui.horizontal(|ui| {
             let text = if self.playing { "Pause" } else { "Play" };
-            if ui.button(text).clicked() {
-                if !self.playing && self.t >= self.end {
-                    self.t = 0.0;
-                }
-                self.playing = !self.playing;
+            if ui.button(text).on_hover_text("Space").clicked() {
+                self.toggle();
             }
             if ui
                 .button("Restart")
@@ -188,6 +188,25 @@ impl Player {
                 .text("speed (per s)")
                 .logarithmic(true),
         );
+    }
+
+    /// Play or pause; playing from the end starts again from 0.
+    pub fn toggle(&mut self) {
+        if !self.playing && self.t >= self.end {
+            self.t = 0.0;
+        }
+        self.playing = !self.playing;
+    }
+
+    /// Pauses and jumps to the next (or previous) whole time unit: the next step or keyframe.
+    pub fn step(&mut self, forward: bool) {
+        self.playing = false;
+        let t = if forward {
+            (self.t + 1e-9).floor() + 1.0
+        } else {
+            (self.t - 1e-9).ceil() - 1.0
+        };
+        self.t = t.clamp(0.0, self.end);
     }
 
     /// Advances by this frame's time step while playing.
@@ -357,6 +376,19 @@ impl Overlay {
                 egui::Align2::LEFT_BOTTOM,
                 text,
                 egui::FontId::proportional(14.0),
+                color,
+            );
+        }
+    }
+
+    /// A text beside a world point.
+    pub fn label(&self, p: DVec3, text: &str, color: Color32) {
+        if let Some(s) = self.project(p) {
+            self.painter.text(
+                s + Vec2::new(7.0, -7.0),
+                egui::Align2::LEFT_BOTTOM,
+                text,
+                egui::FontId::monospace(13.0),
                 color,
             );
         }

@@ -15,7 +15,9 @@ mod euler;
 mod infer;
 mod interp;
 mod plane;
+mod spline;
 
+use crate::chrome::Command;
 use crate::scene::OrbitCamera;
 use crate::state::{AppState, Edit, LabKind};
 
@@ -28,6 +30,7 @@ pub struct Labs {
     infer: infer::InferLab,
     euler: euler::EulerLab,
     plane: plane::PlaneLab,
+    spline: spline::SplineLab,
     /// The lab whose controls were drawn last, the context, and that pass's number: a lab that
     /// is closed (or was switched away from) stops animating without being told.
     shown: Option<(LabKind, egui::Context, u64)>,
@@ -44,7 +47,8 @@ impl Labs {
             LabKind::Infer => self.infer.controls(ui, state),
             LabKind::Euler => self.euler.controls(ui, state),
             LabKind::TwoD => self.plane.controls(ui),
-            LabKind::Spline | LabKind::Tour => {
+            LabKind::Spline => self.spline.controls(ui, state),
+            LabKind::Tour => {
                 ui.heading(lab.name());
                 ui.label("This experiment is not available yet; the ordinary scene is shown.");
                 None
@@ -67,9 +71,45 @@ impl Labs {
             LabKind::Infer => self.infer.scene(ui, camera, state),
             LabKind::Euler => self.euler.scene(ui, camera, state),
             LabKind::TwoD => self.plane.scene(ui),
-            LabKind::Spline | LabKind::Tour => return false,
+            LabKind::Spline => self.spline.scene(ui, camera, state),
+            LabKind::Tour => return false,
         }
         true
+    }
+
+    /// Carries out a lab key (N, P, Space) in the open `lab`: next/previous step or keyframe,
+    /// play/pause. Returns an edit of the main rotation, if the command makes one.
+    pub fn command(&mut self, lab: LabKind, command: Command) -> Option<Edit> {
+        match command {
+            Command::Next | Command::Previous => {
+                let forward = command == Command::Next;
+                match lab {
+                    LabKind::Spline => self.spline.step(forward),
+                    LabKind::Compose => self.compose.player.step(forward),
+                    LabKind::Euler => self.euler.player.step(forward),
+                    _ => {}
+                }
+            }
+            Command::PlayPause => {
+                if let Some(player) = self.player_mut(lab) {
+                    player.toggle();
+                }
+            }
+            _ => {}
+        }
+        None
+    }
+
+    /// The play clock of `lab`, if it has one.
+    fn player_mut(&mut self, lab: LabKind) -> Option<&mut common::Player> {
+        match lab {
+            LabKind::Interp => Some(&mut self.interp.player),
+            LabKind::Compose => Some(&mut self.compose.player),
+            LabKind::Euler => Some(&mut self.euler.player),
+            LabKind::TwoD => Some(&mut self.plane.player),
+            LabKind::Spline => Some(&mut self.spline.player),
+            _ => None,
+        }
     }
 
     /// True while an animation plays (the app then requests the next frame).
@@ -86,6 +126,7 @@ impl Labs {
             LabKind::Compose => self.compose.player.playing,
             LabKind::Euler => self.euler.player.playing,
             LabKind::TwoD => self.plane.player.playing,
+            LabKind::Spline => self.spline.player.playing,
             _ => false,
         }
     }

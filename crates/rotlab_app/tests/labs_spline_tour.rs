@@ -4,11 +4,11 @@
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use rotlab_app::RotlabApp;
 use rotlab_app::state::Edit;
 use rotlab_core::interp::Spline;
-use rotlab_core::{DVec3, Rotation};
+use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
 fn app(fragment: &str) -> Harness<'static, RotlabApp> {
     let fragment = fragment.to_owned();
@@ -175,4 +175,161 @@ fn labs_spline_snapshot() {
         .set_value_accesskit(1.4);
     settle(&mut harness);
     harness.snapshot("labs_spline");
+}
+
+fn xyz(d: [f64; 3]) -> Rotation {
+    Rotation::from_euler(EulerConvention::NOTES_XYZ, d.map(f64::to_radians)).expect("finite")
+}
+
+fn convention(harness: &Harness<'_, RotlabApp>) -> EulerConvention {
+    harness.state().state.convention
+}
+
+fn assert_step(harness: &Harness<'_, RotlabApp>, k: usize) {
+    let shown = text(harness, "step ");
+    assert_eq!(shown, format!("step {k} of 13"));
+}
+
+#[test]
+fn tour_next_and_previous_apply_each_steps_preset() {
+    // Opening the tour applies step 1, convention included.
+    let mut harness = app("lab=tour&conv=zxz");
+    assert_step(&harness, 1);
+    assert_eq!(convention(&harness), EulerConvention::NOTES_XYZ);
+    assert!(rotation(&harness).approx_eq(&xyz([20.0, -15.0, 35.0]), 1e-12));
+
+    // The Next button: the notes' example matrix, which is X(30°)·Z(60°).
+    harness.get_by_label("Next").click();
+    settle(&mut harness);
+    assert_step(&harness, 2);
+    let s = 3.0_f64.sqrt();
+    let rows = [
+        [0.5, -s / 2.0, 0.0],
+        [0.75, s / 4.0, -0.5],
+        [s / 4.0, 0.25, s / 2.0],
+    ];
+    let m = rotation(&harness).to_matrix();
+    for (i, row) in rows.iter().enumerate() {
+        for (j, want) in row.iter().enumerate() {
+            assert!((m.col(j)[i] - want).abs() < 1e-12, "m{}{}", i + 1, j + 1);
+        }
+    }
+    let x30_z60 = Rotation::elementary(Axis::X, 30_f64.to_radians())
+        * Rotation::elementary(Axis::Z, 60_f64.to_radians());
+    assert!(rotation(&harness).approx_eq(&x30_z60, 1e-12));
+
+    // The N and P keys.
+    harness.key_press(egui::Key::N);
+    settle(&mut harness);
+    assert_step(&harness, 3);
+    assert!(
+        rotation(&harness).approx_eq(&Rotation::elementary(Axis::Z, 30_f64.to_radians()), 1e-12)
+    );
+    harness.key_press(egui::Key::P);
+    settle(&mut harness);
+    assert_step(&harness, 2);
+    assert!(rotation(&harness).approx_eq(&x30_z60, 1e-12));
+
+    // Step 6 switches to intrinsic ZYX: yaw, pitch, roll = xyz with the angles reversed.
+    for _ in 0..4 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_step(&harness, 6);
+    let zyx = EulerConvention::parse("ZYX").expect("valid");
+    assert_eq!(convention(&harness), zyx);
+    assert!(rotation(&harness).approx_eq(&xyz([60.0, 35.0, 40.0]), 1e-12));
+
+    // The Previous button: gimbal lock, back in xyz, exactly at β = 90°.
+    harness.get_by_label("Previous").click();
+    settle(&mut harness);
+    assert_step(&harness, 5);
+    assert_eq!(convention(&harness), EulerConvention::NOTES_XYZ);
+    assert!(rotation(&harness).approx_eq(&xyz([30.0, 90.0, 20.0]), 1e-12));
+    let euler = rotation(&harness).to_euler(EulerConvention::NOTES_XYZ);
+    assert!(euler.gimbal.margin < 1e-6, "locked: {:?}", euler.gimbal);
+
+    // Order matters: S∘T with T, S quarter turns about x and z.
+    for _ in 0..2 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_step(&harness, 7);
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let st = Rotation::elementary(Axis::Z, quarter) * Rotation::elementary(Axis::X, quarter);
+    assert!(rotation(&harness).approx_eq(&st, 1e-12));
+
+    // The double cover keeps the stored sign: 240° about z is q = (−½, 0, 0, √3/2).
+    for _ in 0..2 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_step(&harness, 9);
+    let [w, x, y, z] = rotation(&harness).wxyz();
+    assert!((w + 0.5).abs() < 1e-12 && x.abs() < 1e-12 && y.abs() < 1e-12);
+    assert!((z - 3.0_f64.sqrt() / 2.0).abs() < 1e-12, "{z}");
+
+    // Undo goes back through the presets (they are ordinary rotation edits): step 8's.
+    harness.state_mut().state.apply(Edit::Undo);
+    settle(&mut harness);
+    let step8 = Rotation::from_axis_angle(DVec3::ONE, 120_f64.to_radians()).expect("valid");
+    assert!(rotation(&harness).approx_eq(&step8, 1e-12));
+}
+
+#[test]
+fn tour_space_plays_the_steps_lab() {
+    let mut harness = app("lab=tour");
+    // Step 3 shows the 2D lab, with its clock in the tour's panel.
+    harness.key_press(egui::Key::N);
+    settle(&mut harness);
+    harness.key_press(egui::Key::N);
+    settle(&mut harness);
+    assert_step(&harness, 3);
+    let t = |h: &Harness<'_, RotlabApp>| {
+        h.get_by_role_and_label(Role::Slider, "t")
+            .accesskit_node()
+            .numeric_value()
+            .unwrap_or(f64::NAN)
+    };
+    let before = t(&harness);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(20);
+    harness.key_press(egui::Key::Space);
+    settle(&mut harness);
+    let after = t(&harness);
+    assert!(
+        after > before,
+        "Space plays the 2D lab: {before} to {after}"
+    );
+    harness.run_steps(10);
+    assert!((t(&harness) - after).abs() < 1e-12, "and pauses it");
+}
+
+#[test]
+fn labs_tour_snapshot() {
+    let mut harness = app("lab=tour");
+    for _ in 0..4 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_step(&harness, 5);
+    harness.snapshot("labs_tour");
+}
+
+#[test]
+fn tour_every_step_renders_and_n_stops_at_the_end() {
+    // Every step's text and view is drawn (a glyph the fonts lack would panic here).
+    let mut harness = app("lab=tour&lecture=1");
+    for k in 1..=13 {
+        assert_step(&harness, k);
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_step(&harness, 13);
+    harness.get_by_label("All steps").click();
+    settle(&mut harness);
+    harness.get_by_label("4. Euler angles").click();
+    settle(&mut harness);
+    assert_step(&harness, 4);
+    assert!(rotation(&harness).approx_eq(&xyz([30.0, 20.0, 40.0]), 1e-12));
 }

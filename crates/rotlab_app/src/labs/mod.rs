@@ -16,6 +16,7 @@ mod infer;
 mod interp;
 mod plane;
 mod spline;
+mod tour;
 
 use crate::chrome::Command;
 use crate::scene::OrbitCamera;
@@ -31,6 +32,7 @@ pub struct Labs {
     euler: euler::EulerLab,
     plane: plane::PlaneLab,
     spline: spline::SplineLab,
+    tour: tour::TourLab,
     /// The lab whose controls were drawn last, the context, and that pass's number: a lab that
     /// is closed (or was switched away from) stops animating without being told.
     shown: Option<(LabKind, egui::Context, u64)>,
@@ -49,9 +51,15 @@ impl Labs {
             LabKind::TwoD => self.plane.controls(ui),
             LabKind::Spline => self.spline.controls(ui, state),
             LabKind::Tour => {
-                ui.heading(lab.name());
-                ui.label("This experiment is not available yet; the ordinary scene is shown.");
-                None
+                let edit = self.tour.controls(ui, state);
+                // The step's lab view plays with its own clock: its controls are here.
+                if let tour::TourView::Lab(inner) = self.tour.view()
+                    && let Some(player) = self.player_mut(inner)
+                {
+                    ui.separator();
+                    player.controls(ui, "t");
+                }
+                edit
             }
         }
     }
@@ -72,7 +80,14 @@ impl Labs {
             LabKind::Euler => self.euler.scene(ui, camera, state),
             LabKind::TwoD => self.plane.scene(ui),
             LabKind::Spline => self.spline.scene(ui, camera, state),
-            LabKind::Tour => return false,
+            LabKind::Tour => {
+                return match self.tour.view() {
+                    tour::TourView::Lab(inner) if inner != LabKind::Tour => {
+                        self.scene(ui, inner, camera, state)
+                    }
+                    _ => false,
+                };
+            }
         }
         true
     }
@@ -84,6 +99,7 @@ impl Labs {
             Command::Next | Command::Previous => {
                 let forward = command == Command::Next;
                 match lab {
+                    LabKind::Tour => return Some(self.tour.next(forward)),
                     LabKind::Spline => self.spline.step(forward),
                     LabKind::Compose => self.compose.player.step(forward),
                     LabKind::Euler => self.euler.player.step(forward),
@@ -108,6 +124,10 @@ impl Labs {
             LabKind::Euler => Some(&mut self.euler.player),
             LabKind::TwoD => Some(&mut self.plane.player),
             LabKind::Spline => Some(&mut self.spline.player),
+            LabKind::Tour => match self.tour.view() {
+                tour::TourView::Lab(inner) if inner != LabKind::Tour => self.player_mut(inner),
+                _ => None,
+            },
             _ => None,
         }
     }
@@ -121,13 +141,23 @@ impl Labs {
         if ctx.cumulative_pass_nr() != *pass {
             return false;
         }
+        self.playing(*lab)
+    }
+
+    /// Whether `lab`'s clock runs (in the tour: the step's lab, or a preset being applied).
+    fn playing(&self, lab: LabKind) -> bool {
         match lab {
             LabKind::Interp => self.interp.player.playing,
             LabKind::Compose => self.compose.player.playing,
             LabKind::Euler => self.euler.player.playing,
             LabKind::TwoD => self.plane.player.playing,
             LabKind::Spline => self.spline.player.playing,
-            _ => false,
+            LabKind::Tour => {
+                self.tour.applying()
+                    || matches!(self.tour.view(),
+                        tour::TourView::Lab(inner) if inner != LabKind::Tour && self.playing(inner))
+            }
+            LabKind::Apply | LabKind::Infer => false,
         }
     }
 }

@@ -1,0 +1,345 @@
+//! `lab=tour`: a guided sequence of presets for a 50-minute lecture, following the notes: matrices,
+//! the plane, Euler angles and gimbal lock, intrinsic vs extrinsic, order matters, quaternions and
+//! the double cover, applying a rotation, interpolation, keyframes and inference.
+//!
+//! Each step sets the main rotation and convention (through [`Edit`]s, so undo works) and either
+//! lets the ordinary scene show it or opens another lab's view inside the tour.
+
+use rotlab_core::{Axis, DMat3, DVec3, EulerConvention, Rotation};
+
+use super::common;
+use crate::state::{AppState, Edit, LabKind};
+
+/// Frames a preset keeps being re-sent until the state shows it (an edit of the main panel in
+/// the same frame wins over the lab's).
+const PRESET_FRAMES: u32 = 30;
+
+/// What the central area shows during a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TourView {
+    /// The ordinary scene of the main rotation.
+    Scene,
+    /// Another lab's view (with that lab's own settings).
+    Lab(LabKind),
+}
+
+/// One step of the tour.
+struct Step {
+    title: &'static str,
+    /// Two to four sentences, in proportional type (no glyphs the default fonts lack).
+    text: &'static str,
+    /// A formula in monospace (may be empty).
+    formula: &'static str,
+    /// The Euler convention, as `SciPy` names it.
+    convention: &'static str,
+    rotation: fn() -> Rotation,
+    view: TourView,
+}
+
+fn degrees_xyz(d: [f64; 3]) -> Rotation {
+    common::from_degrees(EulerConvention::NOTES_XYZ, d)
+}
+
+fn axis_degrees(axis: DVec3, degrees: f64) -> Rotation {
+    Rotation::from_axis_angle(axis, degrees.to_radians()).unwrap_or(Rotation::IDENTITY)
+}
+
+/// The notes' example of a 3×3 special orthogonal matrix (section 3), rows as printed.
+fn notes_matrix() -> Rotation {
+    let s = 3.0_f64.sqrt();
+    let rows = [
+        [0.5, -s / 2.0, 0.0],
+        [0.75, s / 4.0, -0.5],
+        [s / 4.0, 0.25, s / 2.0],
+    ];
+    Rotation::from_matrix(DMat3::from_cols_array_2d(&rows).transpose())
+        .unwrap_or(Rotation::IDENTITY)
+}
+
+const STEPS: [Step; 13] = [
+    Step {
+        title: "One rotation, every view",
+        text: "rotlab shows one rotation at a time: as a 3×3 matrix, as three Euler angles and \
+               as a unit quaternion, beside a body that turns with it. Edit any view and the \
+               others follow. Rotations are active and act on column vectors.",
+        formula: "v' = R v",
+        convention: "xyz",
+        rotation: || degrees_xyz([20.0, -15.0, 35.0]),
+        view: TourView::Scene,
+    },
+    Step {
+        title: "Rotations as matrices",
+        text: "A rotation is a special orthogonal matrix: its columns are the images of x, y \
+               and z, they are orthonormal, and its determinant is 1. This is the notes' example \
+               matrix. Composing rotations multiplies their matrices; the inverse is the \
+               transpose.",
+        formula: "R^T R = I,  det R = 1,  R⁻¹ = R^T",
+        convention: "xyz",
+        rotation: notes_matrix,
+        view: TourView::Scene,
+    },
+    Step {
+        title: "Rotations of the plane",
+        text: "In 2D a rotation is one angle θ: the matrix with columns (cos θ, sin θ) and \
+               (−sin θ, cos θ), or the unit complex number e^(iθ) acting by multiplication. \
+               Composing adds the angles, so rotations of the plane commute. Press Space to \
+               play.",
+        formula: "e^(iφ) e^(iθ) = e^(i(φ+θ))",
+        convention: "xyz",
+        rotation: || Rotation::elementary(Axis::Z, 30.0_f64.to_radians()),
+        view: TourView::Lab(LabKind::TwoD),
+    },
+    Step {
+        title: "Euler angles",
+        text: "The notes' x-y-z rotation turns about the fixed x axis by α, then about y by β, \
+               then about z by γ; the matrices multiply in reverse order because the vector is \
+               on the right. Every rotation has such angles (the gimbal rings show them), but \
+               you cannot simply add or negate them to compose or invert.",
+        formula: "xyz: R = Rz(γ)·Ry(β)·Rx(α)",
+        convention: "xyz",
+        rotation: || degrees_xyz([30.0, 20.0, 40.0]),
+        view: TourView::Scene,
+    },
+    Step {
+        title: "Gimbal lock",
+        text: "At β = 90° the entry m31 = −sin β is −1: the outer and inner gimbal rings line \
+               up and the rotation depends only on γ − α. One degree of freedom is lost, like \
+               longitude at the poles. Drag α in the panel: the body turns as changing γ the \
+               other way would.",
+        formula: "β = 90°: R depends on γ − α only",
+        convention: "xyz",
+        rotation: || degrees_xyz([30.0, 90.0, 20.0]),
+        view: TourView::Scene,
+    },
+    Step {
+        title: "Intrinsic vs extrinsic",
+        text: "Aircraft use intrinsic ZYX: yaw about the body's Z axis, then pitch about the \
+               new Y, then roll about the newest X. Read about the fixed world axes, the same \
+               product is extrinsic xyz, taken in the reverse order: both end in the same \
+               orientation. Press Space to play the three turns one at a time.",
+        formula: "ZYX(a, b, c) = xyz(c, b, a) = Rz(a)·Ry(b)·Rx(c)",
+        convention: "ZYX",
+        rotation: || {
+            EulerConvention::parse("ZYX").map_or(Rotation::IDENTITY, |c| {
+                common::from_degrees(c, [40.0, 35.0, 60.0])
+            })
+        },
+        view: TourView::Lab(LabKind::Euler),
+    },
+    Step {
+        title: "Order matters",
+        text: "First T, then S: the composition's matrix is the product N·M of their \
+               matrices, written in reverse order because the vector sits on the right. With T a quarter turn about x and S a quarter turn \
+               about z the two orders end in different orientations. The inverse undoes the \
+               last step first. Press Space to play both orders.",
+        formula: "(S∘T)(v) = S(T(v)),  (S∘T)⁻¹ = T⁻¹∘S⁻¹",
+        convention: "xyz",
+        rotation: || {
+            let quarter = std::f64::consts::FRAC_PI_2;
+            Rotation::elementary(Axis::Z, quarter) * Rotation::elementary(Axis::X, quarter)
+        },
+        view: TourView::Lab(LabKind::Compose),
+    },
+    Step {
+        title: "Quaternions",
+        text: "A unit quaternion cos α + u sin α, with u a unit vector, rotates by 2α about u; \
+               it acts on a vector by conjugation. Here u points along (1, 1, 1) and 2α = 120°, \
+               so q = (½, ½, ½, ½): it takes x to y, y to z and z to x.",
+        formula: "q = cos α + u sin α  turns by 2α about u",
+        convention: "xyz",
+        rotation: || axis_degrees(DVec3::ONE, 120.0),
+        view: TourView::Scene,
+    },
+    Step {
+        title: "The double cover",
+        text: "−q = cos(α + π) + u sin(α + π) turns by 2α + 2π, the same as 2α: q and −q are \
+               the same rotation, and no other unit quaternion is. Turning 240° about z is \
+               q = (−½, 0, 0, 0.866); −q = (½, 0, 0, −0.866) turns 120° about −z. Press the \
+               panel's −q button: nothing else moves.",
+        formula: "q and −q: the same rotation",
+        convention: "xyz",
+        rotation: || axis_degrees(DVec3::Z, 240.0),
+        view: TourView::Scene,
+    },
+    Step {
+        title: "Applying a rotation",
+        text: "To rotate v, regard it as the quaternion 0 + v and conjugate by q = a + b. The \
+               result has real part 0, and its vector part is T(v), which the lab evaluates \
+               with the notes' formula. Drag v to see it follow.",
+        formula: "T(v) = v + 2a(b×v) − 2(b×v)×b",
+        convention: "xyz",
+        rotation: || axis_degrees(DVec3::new(1.0, -2.0, 0.5), 74.5),
+        view: TourView::Lab(LabKind::Apply),
+    },
+    Step {
+        title: "Interpolation",
+        text: "Four ways from A to B. Slerp follows the great circle at constant speed; \
+               interpolating the Euler angles as numbers takes a detour, and blending matrix \
+               entries leaves the rotations midway (the determinant drops below 1). q and −q \
+               give the short and the long way round. Press Space to play.",
+        formula: "slerp(½) = S∘A  with  S∘S = B∘A⁻¹",
+        convention: "xyz",
+        rotation: || degrees_xyz([150.0, 50.0, 120.0]),
+        view: TourView::Lab(LabKind::Interp),
+    },
+    Step {
+        title: "Keyframes",
+        text: "A smooth path through several keyframes: the squad spline passes through every \
+               key with a continuous angular velocity, where piecewise slerp (grey) turns a \
+               corner at each key. Press Space to play; the Keyframes lab adds and removes \
+               keys.",
+        formula: "",
+        convention: "xyz",
+        rotation: || Rotation::IDENTITY,
+        view: TourView::Lab(LabKind::Spline),
+    },
+    Step {
+        title: "Inferring a rotation",
+        text: "Given some vectors before and after, find the rotation that took one to the \
+               other. Three exact pairs recover it to rounding; with noise the best fit in the \
+               least-squares sense leaves a small residual. One pair alone leaves a turn about \
+               the 'after' vector free.",
+        formula: "",
+        convention: "xyz",
+        rotation: || degrees_xyz([30.0, -20.0, 50.0]),
+        view: TourView::Lab(LabKind::Infer),
+    },
+];
+
+/// The tour's state: the step shown and whether its preset is still being applied.
+#[derive(Debug)]
+pub struct TourLab {
+    step: usize,
+    /// Frames left to apply the current step's preset (`None`: applied, or given up).
+    pending: Option<u32>,
+}
+
+impl Default for TourLab {
+    fn default() -> Self {
+        // Opening the tour applies step 1.
+        Self {
+            step: 0,
+            pending: Some(PRESET_FRAMES),
+        }
+    }
+}
+
+/// Whether two rotations have the same quaternion, sign included (the double-cover step stores
+/// a particular sign).
+fn same_quat(a: &Rotation, b: &Rotation) -> bool {
+    let (p, q) = (a.wxyz(), b.wxyz());
+    p.iter().zip(q).all(|(x, y)| (x - y).abs() <= 1e-12)
+}
+
+impl TourLab {
+    /// What the central area shows now.
+    #[must_use]
+    pub fn view(&self) -> TourView {
+        STEPS.get(self.step).map_or(TourView::Scene, |s| s.view)
+    }
+
+    /// Whether a preset is still being applied (the app should keep drawing frames).
+    #[must_use]
+    pub fn applying(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    fn preset(&self) -> (EulerConvention, Rotation) {
+        STEPS
+            .get(self.step)
+            .map_or((EulerConvention::NOTES_XYZ, Rotation::IDENTITY), |s| {
+                (
+                    EulerConvention::parse(s.convention).unwrap_or(EulerConvention::NOTES_XYZ),
+                    (s.rotation)(),
+                )
+            })
+    }
+
+    /// Goes to step `k` (clamped) and starts applying its preset; returns the first edit.
+    pub fn go(&mut self, k: usize) -> Edit {
+        self.step = k.min(STEPS.len() - 1);
+        self.pending = Some(PRESET_FRAMES);
+        Edit::Convention(self.preset().0)
+    }
+
+    /// The next (or previous) step, as N and P do.
+    pub fn next(&mut self, forward: bool) -> Edit {
+        let k = if forward {
+            self.step + 1
+        } else {
+            self.step.saturating_sub(1)
+        };
+        self.go(k)
+    }
+
+    /// The edit that brings the state closer to the current preset, while one is pending.
+    fn apply_preset(&mut self, state: &AppState) -> Option<Edit> {
+        let left = self.pending?;
+        if left == 0 {
+            self.pending = None;
+            return None;
+        }
+        self.pending = Some(left - 1);
+        let (convention, rotation) = self.preset();
+        if state.convention != convention {
+            return Some(Edit::Convention(convention));
+        }
+        if !same_quat(&state.world_from_body, &rotation) {
+            return Some(Edit::Rotation(rotation));
+        }
+        self.pending = None;
+        None
+    }
+
+    pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
+        let mut edit = self.apply_preset(state);
+        let n = STEPS.len();
+        ui.heading("Tour");
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(self.step > 0, egui::Button::new("Previous"))
+                .on_hover_text("previous step (P)")
+                .clicked()
+            {
+                edit = Some(self.next(false));
+            }
+            if ui
+                .add_enabled(self.step + 1 < n, egui::Button::new("Next"))
+                .on_hover_text("next step (N)")
+                .clicked()
+            {
+                edit = Some(self.next(true));
+            }
+            ui.label(format!("step {} of {n}", self.step + 1));
+        });
+        ui.separator();
+        if let Some(step) = STEPS.get(self.step) {
+            ui.label(egui::RichText::new(step.title).heading().strong());
+            ui.label(step.text);
+            if !step.formula.is_empty() {
+                ui.monospace(step.formula);
+            }
+            if ui
+                .button("apply this step again")
+                .on_hover_text("set the step's rotation and convention again")
+                .clicked()
+            {
+                edit = Some(self.go(self.step));
+            }
+        }
+        ui.separator();
+        egui::CollapsingHeader::new("All steps")
+            .default_open(false)
+            .show(ui, |ui| {
+                for (k, step) in STEPS.iter().enumerate() {
+                    if ui
+                        .selectable_label(k == self.step, format!("{}. {}", k + 1, step.title))
+                        .clicked()
+                    {
+                        edit = Some(self.go(k));
+                    }
+                }
+            });
+        edit
+    }
+}

@@ -9,6 +9,7 @@ import init, { WebHandle } from './pkg/rotlab.js';
 const status = document.getElementById('rotlab_status');
 const canvas = document.getElementById('rotlab_canvas');
 let handle = null;
+let wasm = null;
 let resolveReady;
 let rejectReady;
 
@@ -86,6 +87,9 @@ window.rotlab = Object.freeze({
   frames() {
     return handle ? handle.frames() : 0;
   },
+  wasmMemoryBytes() {
+    return wasm ? wasm.memory.buffer.byteLength : 0;
+  },
   frameTimesMs() {
     return handle ? Array.from(handle.frame_times_ms()) : [];
   },
@@ -154,7 +158,7 @@ async function main() {
   }
   const backend = new URLSearchParams(window.location.search).get('backend') || 'auto';
   try {
-    await init();
+    wasm = await init();
     handle = new WebHandle();
     await handle.start(canvas, backend, fragment());
   } catch (e) {

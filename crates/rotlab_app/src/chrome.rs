@@ -96,8 +96,9 @@ pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
     ui.horizontal_wrapped(|ui| {
         ui.strong("rotlab");
         let current = state.lab.map_or("none", LabKind::name);
-        egui::ComboBox::from_id_salt("lab")
-            .selected_text(format!("Lab: {current}"))
+        // from_label gives the menu its accessible name ("Lab", shown beside it).
+        egui::ComboBox::from_label("Lab")
+            .selected_text(current)
             .show_ui(ui, |ui| {
                 if ui.selectable_label(state.lab.is_none(), "none").clicked() {
                     out.push(Command::Edit(Edit::Lab(None)));

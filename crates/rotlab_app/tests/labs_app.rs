@@ -17,8 +17,6 @@ fn app(fragment: &str) -> Harness<'static, RotlabApp> {
     let mut harness = Harness::builder()
         .with_size([1280.0, 720.0])
         .wgpu()
-        // The top bar's lab menu (app.rs) has no accessible name yet; the labs' widgets do.
-        .with_accessibility_check(false)
         .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
     settle(&mut harness);
     harness

@@ -36,6 +36,8 @@ pub struct RotlabApp {
     pub dark: bool,
     /// Where the scene was drawn last frame (for "Save PNG").
     scene_rect: egui::Rect,
+    /// Frames still to draw so a requested screenshot gets taken (eframe takes it a frame later).
+    screenshot_frames: u8,
     ctx: egui::Context,
 }
 
@@ -62,6 +64,7 @@ impl RotlabApp {
             show_help: false,
             dark: true,
             scene_rect: egui::Rect::NOTHING,
+            screenshot_frames: 0,
             ctx: cc.egui_ctx.clone(),
         };
         if let Some(f) = fragment.filter(|f| !f.trim_start_matches('#').is_empty())
@@ -111,6 +114,7 @@ impl RotlabApp {
             Command::ToggleFullscreen => toggle_fullscreen(&self.ctx),
             Command::SavePng => {
                 let (rect, ppp) = (self.scene_rect, self.ctx.pixels_per_point());
+                self.screenshot_frames = 3;
                 self.ctx.request_screenshot(move |image| {
                     crate::export::save_png(
                         &crate::export::crop(&image, rect, ppp),
@@ -227,6 +231,10 @@ impl eframe::App for RotlabApp {
         if let Some(edit) = edit {
             self.state.apply(edit);
             self.message = None;
+            ui.ctx().request_repaint();
+        }
+        if self.screenshot_frames > 0 {
+            self.screenshot_frames -= 1;
             ui.ctx().request_repaint();
         }
         if self.labs.animating() {

@@ -1,0 +1,446 @@
+//! `cargo xtask bench`: every performance figure of the issue, measured in one run, in one table.
+//!
+//! 1. Builds `dist/` (as `cargo xtask build`) and a bare eframe + wgpu page (`crates/hello`) into
+//!    `target/hello-dist/`, the same way (release wasm32, wasm-bindgen as a library).
+//! 2. Sizes: each `.wasm` raw, gzip -9 and brotli (quality 11, window 22), and the transfer of
+//!    `dist/` as a server that gzips every file would send it.
+//! 3. Browser (`tests/bench/browser.mjs`, headless Chromium on loopback): navigation to
+//!    `rotlab.ready` over cold loads of both pages, main-thread CPU per frame while the body is
+//!    dragged, and frames drawn in 5 s of idle.
+//! 4. Core: ns per conversion from the core's criterion benches (short measurement), beside glam
+//!    and nalgebra.
+//!
+//! It prints figures only; nothing here asserts a time.
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use crate::{Result, WASM_TARGET, root, serve};
+
+/// Rotations per criterion iteration in `crates/rotlab_core/benches/conversions.rs` (slerp runs
+/// over the 63 neighbouring pairs of the 64).
+const CORE_BATCH: f64 = 64.0;
+const CORE_PAIRS: f64 = 63.0;
+/// Cold loads per page (the median is reported).
+const LOADS: u32 = 10;
+/// The core benchmarks that are the app's hot paths, as `group/function` for rotlab, glam and
+/// nalgebra (`None` where that library has no counterpart).
+const CORE_ROWS: [(&str, &str, Option<&str>, Option<&str>); 6] = [
+    (
+        "to_euler (XYZ)",
+        "to_euler/rotlab XYZ",
+        Some("to_euler/glam XYZ"),
+        Some("to_euler/nalgebra xyz"),
+    ),
+    (
+        "from_euler (XYZ)",
+        "from_euler/rotlab XYZ",
+        Some("from_euler/glam XYZ"),
+        Some("from_euler/nalgebra xyz"),
+    ),
+    (
+        "to_matrix",
+        "to_matrix/rotlab",
+        Some("to_matrix/glam"),
+        Some("to_matrix/nalgebra"),
+    ),
+    (
+        "from_matrix (rotlab validates)",
+        "from_matrix/rotlab (validated)",
+        Some("from_matrix/glam"),
+        Some("from_matrix/nalgebra"),
+    ),
+    (
+        "slerp",
+        "slerp/rotlab",
+        Some("slerp/glam"),
+        Some("slerp/nalgebra"),
+    ),
+    (
+        "apply to a vector",
+        "apply/rotlab",
+        Some("apply/glam"),
+        Some("apply/nalgebra"),
+    ),
+];
+
+/// Sizes of one file.
+struct Sizes {
+    raw: u64,
+    gzip: u64,
+    brotli: u64,
+}
+
+/// Everything one run measured.
+struct Measured {
+    rotlab_wasm: Sizes,
+    hello_wasm: Sizes,
+    /// Files in `dist/`, their raw bytes, and the sum of their gzip -9 sizes.
+    dist: (u64, u64, u64),
+    /// `key=value` lines of `tests/bench/browser.mjs`.
+    browser: BTreeMap<String, String>,
+    /// ns per criterion iteration by `group/function`.
+    core: BTreeMap<String, f64>,
+}
+
+impl Measured {
+    fn browser(&self, key: &str) -> String {
+        self.browser
+            .get(key)
+            .map_or_else(|| "?".to_owned(), Clone::clone)
+    }
+}
+
+pub(crate) fn run(args: &[String]) -> Result {
+    let started = Instant::now();
+    let (dist, hello) = if args.iter().any(|a| a == "--no-build") {
+        (root().join("dist"), target_dir().join("hello-dist"))
+    } else {
+        (crate::build_dist()?, build_hello()?)
+    };
+    let build_s = started.elapsed().as_secs_f64();
+
+    eprintln!("xtask: bench: compressing");
+    let rotlab_wasm = sizes(&dist.join("pkg/rotlab_bg.wasm"), true)?;
+    let hello_wasm = sizes(&hello.join("pkg/hello_bg.wasm"), true)?;
+    let transfer = transfer(&dist)?;
+    let browser = browser(&dist, &hello)?;
+    let core = core()?;
+    let m = Measured {
+        rotlab_wasm,
+        hello_wasm,
+        dist: transfer,
+        browser,
+        core,
+    };
+
+    let mut out = std::io::stdout().lock();
+    let write = |out: &mut std::io::StdoutLock, text: String| {
+        writeln!(out, "{text}").map_err(|e| e.to_string())
+    };
+    write(
+        &mut out,
+        format!(
+            "\nrotlab bench: headless Chromium ({} backend, software rendering) on loopback; \
+             baseline = the bare eframe + wgpu page (crates/hello) for page rows, glam and \
+             nalgebra for core rows",
+            m.browser("backend")
+        ),
+    )?;
+    table(&m).print(&mut out).map_err(|e| e.to_string())?;
+    write(
+        &mut out,
+        format!(
+            "(builds {build_s:.0} s, whole bench {:.0} s)",
+            started.elapsed().as_secs_f64()
+        ),
+    )?;
+    write(
+        &mut out,
+        format!(
+            "summary: wasm_gzip_kb={} ready_ms={} hello_ready_ms={} frame_ms_p50={} \
+             frame_ms_p95={} idle_frames={}",
+            m.rotlab_wasm.gzip.div_ceil(1024),
+            m.browser("ready_ms"),
+            m.browser("hello_ready_ms"),
+            m.browser("frame_ms_p50"),
+            m.browser("frame_ms_p95"),
+            m.browser("idle_frames"),
+        ),
+    )
+}
+
+fn table(m: &Measured) -> Table {
+    let mut table = Table::default();
+    let mib = |b: u64| format!("{:.2} MiB", b as f64 / 1_048_576.0);
+    let range = |key: &str| {
+        format!(
+            "{} ({}–{})",
+            m.browser(&format!("{key}_ms")),
+            m.browser(&format!("{key}_min_ms")),
+            m.browser(&format!("{key}_max_ms"))
+        )
+    };
+    let (files, raw, gz) = m.dist;
+    table.row(
+        "wasm raw",
+        &mib(m.rotlab_wasm.raw),
+        &mib(m.hello_wasm.raw),
+        "",
+    );
+    table.row(
+        "wasm gzip -9",
+        &mib(m.rotlab_wasm.gzip),
+        &mib(m.hello_wasm.gzip),
+        "≤ 2.00 MiB",
+    );
+    table.row(
+        "wasm brotli (q11)",
+        &mib(m.rotlab_wasm.brotli),
+        &mib(m.hello_wasm.brotli),
+        "≤ 1.50 MiB",
+    );
+    table.row(
+        &format!("dist/ transfer: {files} files, sum of per-file gzip -9 (raw)"),
+        &format!("{} ({})", mib(gz), mib(raw)),
+        "",
+        "",
+    );
+    table.row(
+        &format!("ready ms: navigation → rotlab.ready, median of {LOADS} cold loads (min–max)"),
+        &range("ready"),
+        &range("hello_ready"),
+        "≤ 1000",
+    );
+    table.row(
+        &format!(
+            "frame CPU ms while dragging: p50 / p95 over {} frames",
+            m.browser("drag_frames")
+        ),
+        &format!(
+            "{} / {}",
+            m.browser("frame_ms_p50"),
+            m.browser("frame_ms_p95")
+        ),
+        "",
+        "≤ 4",
+    );
+    table.row(
+        "frames drawn in 5 s idle",
+        &m.browser("idle_frames"),
+        "",
+        "0",
+    );
+    let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
+    for (label, ours, glam, nalgebra) in CORE_ROWS {
+        let baseline = [("glam", glam), ("nalgebra", nalgebra)]
+            .iter()
+            .filter_map(|(lib, name)| name.and_then(&per_op).map(|ns| format!("{lib} {ns:.1}")))
+            .collect::<Vec<_>>()
+            .join(", ");
+        table.row(
+            &format!("core ns/op: {label}"),
+            &per_op(ours).map_or_else(|| "?".to_owned(), |ns| format!("{ns:.1}")),
+            &baseline,
+            "",
+        );
+    }
+    table
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root().join("target"), PathBuf::from)
+}
+
+/// Builds `crates/hello` for the web into `target/hello-dist/` (the flow of `build_dist`).
+fn build_hello() -> Result<PathBuf> {
+    crate::cargo(&[
+        "rustc",
+        "--release",
+        "--target",
+        WASM_TARGET,
+        "-p",
+        "hello",
+        "--lib",
+        "--crate-type",
+        "cdylib",
+    ])?;
+    let wasm = target_dir()
+        .join(WASM_TARGET)
+        .join("release")
+        .join("hello.wasm");
+    let out = target_dir().join("hello-dist");
+    if out.exists() {
+        std::fs::remove_dir_all(&out)
+            .map_err(|e| format!("cannot clear {}: {e}", out.display()))?;
+    }
+    wasm_bindgen_cli_support::Bindgen::new()
+        .input_path(&wasm)
+        .web(true)
+        .map_err(|e| format!("wasm-bindgen: {e}"))?
+        .omit_default_module_path(false)
+        .typescript(false)
+        .out_name("hello")
+        .generate(out.join("pkg"))
+        .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
+    for file in ["index.html", "hello.js"] {
+        let from = root().join("crates/hello/web").join(file);
+        std::fs::copy(&from, out.join(file))
+            .map_err(|e| format!("cannot copy {}: {e}", from.display()))?;
+    }
+    Ok(out)
+}
+
+fn gzip(bytes: &[u8]) -> Result<u64> {
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    encoder.write_all(bytes).map_err(|e| e.to_string())?;
+    let compressed = encoder.finish().map_err(|e| e.to_string())?;
+    Ok(compressed.len() as u64)
+}
+
+fn brotli(bytes: &[u8]) -> Result<u64> {
+    let mut out = Vec::new();
+    {
+        let mut writer = brotli::CompressorWriter::new(&mut out, 1 << 16, 11, 22);
+        writer.write_all(bytes).map_err(|e| e.to_string())?;
+    }
+    Ok(out.len() as u64)
+}
+
+fn sizes(path: &Path, with_brotli: bool) -> Result<Sizes> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    Ok(Sizes {
+        raw: bytes.len() as u64,
+        gzip: gzip(&bytes)?,
+        brotli: if with_brotli { brotli(&bytes)? } else { 0 },
+    })
+}
+
+/// Every file under `dir`: (count, raw bytes, sum of each file's gzip -9 size).
+fn transfer(dir: &Path) -> Result<(u64, u64, u64)> {
+    let mut totals = (0, 0, 0);
+    let entries =
+        std::fs::read_dir(dir).map_err(|e| format!("cannot read {}: {e}", dir.display()))?;
+    for entry in entries.flatten() {
+        let path = entry.path();
+        let (files, raw, gz) = if path.is_dir() {
+            transfer(&path)?
+        } else {
+            let s = sizes(&path, false)?;
+            (1, s.raw, s.gzip)
+        };
+        totals = (totals.0 + files, totals.1 + raw, totals.2 + gz);
+    }
+    Ok(totals)
+}
+
+/// Serves both pages and runs `tests/bench/browser.mjs`; returns its `key=value` lines.
+fn browser(dist: &Path, hello: &Path) -> Result<BTreeMap<String, String>> {
+    let tests = root().join("tests");
+    if !tests.join("node_modules/playwright-core").exists() {
+        crate::run(
+            "npm",
+            &["ci", "--prefix", "tests", "--no-audit", "--no-fund"],
+        )?;
+    }
+    let rotlab = serve::spawn(dist, 0)?;
+    let baseline = serve::spawn(hello, 0)?;
+    eprintln!("xtask: bench: browser ({LOADS} cold loads of each page, drag, idle)");
+    let output = Command::new("node")
+        .arg("tests/bench/browser.mjs")
+        .env("ROTLAB_URL", format!("http://127.0.0.1:{}/", rotlab.port))
+        .env("HELLO_URL", format!("http://127.0.0.1:{}/", baseline.port))
+        .env("BENCH_LOADS", LOADS.to_string())
+        .current_dir(root())
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "tests/bench/browser.mjs failed ({})",
+            output.status
+        ));
+    }
+    Ok(String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|l| l.split_once('='))
+        .map(|(k, v)| (k.trim().to_owned(), v.trim().to_owned()))
+        .collect())
+}
+
+/// Runs the core's criterion benches briefly; returns ns per iteration by `group/function`.
+fn core() -> Result<BTreeMap<String, f64>> {
+    eprintln!("xtask: bench: core (criterion, short measurement)");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let output = Command::new(cargo)
+        .args([
+            "bench",
+            "-p",
+            "rotlab_core",
+            "--bench",
+            "conversions",
+            "--",
+            "--output-format",
+            "bencher",
+            "--warm-up-time",
+            "0.5",
+            "--measurement-time",
+            "1",
+            "--noplot",
+        ])
+        .current_dir(root())
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo bench: {e}"))?;
+    if !output.status.success() {
+        return Err(format!("cargo bench failed ({})", output.status));
+    }
+    // bencher format: `test to_euler/rotlab XYZ ... bench:         512 ns/iter (+/- 7)`
+    Ok(String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .filter_map(|line| {
+            let rest = line.strip_prefix("test ")?;
+            let (name, figures) = rest.split_once(" ... bench:")?;
+            let ns = figures.split_whitespace().next()?.replace(',', "");
+            Some((name.trim().to_owned(), ns.parse().ok()?))
+        })
+        .collect())
+}
+
+fn batch(name: &str) -> f64 {
+    if name.starts_with("slerp/") {
+        CORE_PAIRS
+    } else {
+        CORE_BATCH
+    }
+}
+
+/// A Markdown table: measure | rotlab | baseline | goal.
+#[derive(Default)]
+struct Table {
+    rows: Vec<[String; 4]>,
+}
+
+impl Table {
+    fn row(&mut self, what: &str, ours: &str, baseline: &str, goal: &str) {
+        self.rows.push([
+            what.to_owned(),
+            ours.to_owned(),
+            baseline.to_owned(),
+            goal.to_owned(),
+        ]);
+    }
+
+    fn print(&self, out: &mut impl Write) -> std::io::Result<()> {
+        let header = [
+            "measure".to_owned(),
+            "rotlab".to_owned(),
+            "baseline".to_owned(),
+            "goal".to_owned(),
+        ];
+        let mut widths = [0; 4];
+        for row in std::iter::once(&header).chain(&self.rows) {
+            for (w, cell) in widths.iter_mut().zip(row) {
+                *w = (*w).max(cell.chars().count());
+            }
+        }
+        let line = |out: &mut dyn Write, row: &[String; 4]| -> std::io::Result<()> {
+            let cells: Vec<String> = row
+                .iter()
+                .zip(widths)
+                .map(|(cell, w)| format!("{cell}{}", " ".repeat(w - cell.chars().count())))
+                .collect();
+            writeln!(out, "| {} |", cells.join(" | "))
+        };
+        line(out, &header)?;
+        let rule: Vec<String> = widths.iter().map(|w| "-".repeat(*w)).collect();
+        writeln!(out, "|-{}-|", rule.join("-|-"))?;
+        for row in &self.rows {
+            line(out, row)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,138 @@
+// `cargo xtask bench`'s browser half: times the built pages in headless Chromium (the flags of the
+// browser tests) and prints `key=value` lines for the xtask to tabulate. Figures only, no asserts.
+//
+//   ROTLAB_URL  rotlab's dist/ served on loopback     HELLO_URL  the bare eframe + wgpu page
+//   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
+import { launch } from '../e2e/harness.mjs';
+
+const ROTLAB_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
+const HELLO_URL = process.env.HELLO_URL;
+const LOADS = Number(process.env.BENCH_LOADS || 10);
+const BACKEND = process.env.BENCH_BACKEND || '';
+const VIEWPORT = { width: 1280, height: 720 };
+const DRAG_FRAMES = 300;
+const IDLE_MS = 5000;
+
+// Runs before the page's scripts: notes `performance.now()` (ms since navigation start) the moment
+// `rotlab.ready` resolves, whenever the loader assigns `window.rotlab`.
+function recordReady() {
+  let api;
+  Object.defineProperty(window, 'rotlab', {
+    configurable: true,
+    get() { return api; },
+    set(value) {
+      api = value;
+      value.ready.then(() => { window.__benchReadyMs = performance.now(); }, () => {});
+    },
+  });
+}
+
+/// Waits for `rotlab.ready`, failing (instead of hanging) on a page error or after 60 s.
+async function ready(page, errors) {
+  await page.evaluate(() => Promise.race([
+    window.rotlab.ready,
+    new Promise((_, reject) => setTimeout(() => reject(new Error('not ready after 60 s')), 60_000)),
+  ])).catch((e) => { throw new Error(`${page.url()}: ${e.message}; page errors: ${errors.join(' | ')}`); });
+}
+
+function watch(page) {
+  const errors = [];
+  page.on('pageerror', (err) => errors.push(String(err)));
+  return errors;
+}
+
+function url(base) {
+  return BACKEND ? `${base}?backend=${BACKEND}` : base;
+}
+
+/// One cold load: a fresh context (empty cache, no service worker) with the cache disabled too.
+async function coldLoad(browser, base) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Network.enable');
+    await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
+    const errors = watch(page);
+    await page.addInitScript(recordReady);
+    await page.goto(url(base));
+    await ready(page, errors);
+    return await page.evaluate(() => window.__benchReadyMs);
+  } finally {
+    await context.close();
+  }
+}
+
+function quantile(sorted, q) {
+  if (!sorted.length) return NaN;
+  const i = Math.min(sorted.length - 1, Math.max(0, Math.ceil(q * sorted.length) - 1));
+  return sorted[i];
+}
+
+function median(values) {
+  const s = [...values].sort((a, b) => a - b);
+  const n = s.length;
+  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+}
+
+async function loads(browser, base, key) {
+  const times = [];
+  for (let i = 0; i < LOADS; i++) times.push(await coldLoad(browser, base));
+  console.error(`bench: ${key} loads (ms): ${times.map((t) => t.toFixed(0)).join(' ')}`);
+  console.log(`${key}_ms=${median(times).toFixed(0)}`);
+  console.log(`${key}_min_ms=${Math.min(...times).toFixed(0)}`);
+  console.log(`${key}_max_ms=${Math.max(...times).toFixed(0)}`);
+}
+
+/// Drags the body (orbit on the scene, right of the panel) until ≥ DRAG_FRAMES frames were drawn,
+/// then reads the app's own per-frame CPU times; then counts frames drawn in IDLE_MS of idle.
+async function dragAndIdle(browser) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const errors = watch(page);
+    await page.goto(url(ROTLAB_URL));
+    await ready(page, errors);
+    const backend = await page.evaluate(() => window.rotlab.state()?.backend ?? 'unknown');
+    console.log(`backend=${backend}`);
+    const frames = () => page.evaluate(() => window.rotlab.frames());
+    const [x0, y0] = [800, 360];
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    const before = await frames();
+    // Software rendering on a busy 2-core machine can draw only a few frames a second.
+    const deadline = Date.now() + 240_000;
+    let step = 0;
+    while ((await frames()) - before < DRAG_FRAMES && Date.now() < deadline) {
+      for (let i = 0; i < 20; i++, step++) {
+        // A slow circle: small moves, every one an input event that egui answers with a frame.
+        const a = step * 0.05;
+        await page.mouse.move(x0 + 120 * Math.sin(a), y0 + 60 * Math.sin(2 * a));
+      }
+    }
+    await page.mouse.up();
+    const dragged = (await frames()) - before;
+    const times = await page.evaluate(() => window.rotlab.frameTimesMs());
+    const drag = times.slice(-Math.min(dragged, times.length)).sort((a, b) => a - b);
+    console.log(`drag_frames=${drag.length}`);
+    console.log(`frame_ms_p50=${quantile(drag, 0.5).toFixed(2)}`);
+    console.log(`frame_ms_p95=${quantile(drag, 0.95).toFixed(2)}`);
+    // Let the release settle (egui may draw a frame or two after the last input), then count.
+    await page.mouse.move(5, 5);
+    await page.waitForTimeout(1000);
+    const idleStart = await frames();
+    await page.waitForTimeout(IDLE_MS);
+    console.log(`idle_frames=${(await frames()) - idleStart}`);
+  } finally {
+    await context.close();
+  }
+}
+
+const browser = await launch();
+try {
+  await loads(browser, ROTLAB_URL, 'ready');
+  if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
+  await dragAndIdle(browser);
+} finally {
+  await browser.close();
+}

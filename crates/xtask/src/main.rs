@@ -28,11 +28,68 @@ fn main() {
         }),
         Some("test") => test(),
         Some("bench") => bench::run(&args[1..]),
-        _ => Err("usage: cargo xtask <build|dist|serve [--port N]|test>".to_owned()),
+        Some("fuzz") => fuzz(),
+        Some("soak") => minutes_arg(&args).and_then(soak),
+        _ => Err(
+            "usage: cargo xtask <build|dist|serve [--port N]|test|bench [--no-build]|fuzz|soak [--minutes N]>"
+                .to_owned(),
+        ),
     };
     if let Err(e) = result {
         eprintln!("xtask: {e}");
         std::process::exit(1);
+    }
+}
+
+fn minutes_arg(args: &[String]) -> Result<f64> {
+    match args.iter().position(|a| a == "--minutes") {
+        None => Ok(10.0),
+        Some(i) => args
+            .get(i + 1)
+            .and_then(|m| m.parse().ok())
+            .filter(|m: &f64| m.is_finite() && *m > 0.0)
+            .ok_or_else(|| "--minutes needs a positive number".to_owned()),
+    }
+}
+
+/// 10⁶ arbitrary strings through every parser: the core's text parsers (a dev build, so a panic
+/// is caught and counted) and the app's fragment handling (state unchanged on every rejection).
+fn fuzz() -> Result {
+    cargo(&[
+        "run",
+        "-p",
+        "rotlab_core",
+        "--example",
+        "fuzz_parsers",
+        "--",
+        "1000000",
+    ])?;
+    cargo(&[
+        "test",
+        "-p",
+        "rotlab_app",
+        "--lib",
+        "a_million_arbitrary_fragments",
+        "--",
+        "--ignored",
+    ])
+}
+
+/// Plays an animation for `minutes` in headless Chromium and prints wasm memory over time.
+fn soak(minutes: f64) -> Result {
+    let dist = build_dist()?;
+    let server = serve::spawn(&dist, 0)?;
+    let status = Command::new("node")
+        .args(["tests/soak/soak.mjs"])
+        .env("ROTLAB_URL", format!("http://127.0.0.1:{}/", server.port))
+        .env("ROTLAB_SOAK_MINUTES", minutes.to_string())
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("soak failed ({status})"))
     }
 }
 
@@ -71,8 +128,9 @@ fn run_with_env(program: &str, args: &[&str], envs: &[(&str, &str)]) -> Result {
     }
 }
 
+/// `cargo` through rustup's proxy, so `rust-toolchain.toml` picks the toolchain.
 fn cargo_program() -> String {
-    std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned())
+    "cargo".to_owned()
 }
 
 fn cargo(args: &[&str]) -> Result {
@@ -236,7 +294,15 @@ fn test() -> Result {
         "-D",
         "warnings",
     ])?;
-    cargo(&["test", "--workspace"])?;
+    // xtask and hello have no tests; leaving them out saves a debug build of wasm-bindgen.
+    cargo(&[
+        "test",
+        "--workspace",
+        "--exclude",
+        "xtask",
+        "--exclude",
+        "hello",
+    ])?;
     let dist = build_dist()?;
     browser_tests(&dist)
 }
@@ -271,7 +337,7 @@ fn ensure_system_packages() -> Result {
 
 /// `cargo tree -p rotlab_core` must not contain graphics or web crates.
 fn check_core_layering() -> Result {
-    let output = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
+    let output = Command::new(cargo_program())
         .args([
             "tree",
             "-p",

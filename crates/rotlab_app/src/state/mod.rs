@@ -232,3 +232,71 @@ mod tests {
         assert!(!s.can_redo());
     }
 }
+
+/// Arbitrary fragments never panic, and a rejected one never changes the state.
+#[cfg(test)]
+mod fuzz {
+    use super::AppState;
+    use rotlab_core::SplitMix64;
+
+    const PIECES: [&str; 40] = [
+        "q=", "m=", "euler=", "axis=", "angle=", "conv=", "lab=", "lecture=", "embed=", "&", "#",
+        ",", "=", "%2C", "%", "%zz", "1", "-0", "0", "1e308", "1e309", "nan", "inf", "-inf", "0.5",
+        "xyz", "ZYX", "zxz", "xyq", "interp", "2d", "tour", "none", "matrix", "1,0,0,0", " ", "γ",
+        "\u{0}", "👍", "[1, 2]",
+    ];
+
+    fn arbitrary(rng: &mut SplitMix64) -> String {
+        let n = (rng.next_u64() % 12) as usize;
+        (0..n)
+            .map(|_| PIECES[(rng.next_u64() % PIECES.len() as u64) as usize])
+            .collect()
+    }
+
+    fn run(cases: u64, seed: u64) {
+        let mut rng = SplitMix64::new(seed);
+        let mut state = AppState::default();
+        state
+            .apply_fragment("euler=xyz,10,20,30&lab=interp")
+            .expect("valid");
+        for _ in 0..cases {
+            let s = arbitrary(&mut rng);
+            let before = (
+                state.world_from_body.wxyz(),
+                state.convention,
+                state.lab,
+                state.lecture,
+                state.embed,
+            );
+            match state.apply_fragment(&s) {
+                Ok(()) => {}
+                Err(message) => {
+                    assert!(!message.is_empty(), "empty message for {s:?}");
+                    let after = (
+                        state.world_from_body.wxyz(),
+                        state.convention,
+                        state.lab,
+                        state.lecture,
+                        state.embed,
+                    );
+                    assert_eq!(
+                        after, before,
+                        "{s:?} was rejected ({message}) but changed the state"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn ten_thousand_arbitrary_fragments() {
+        run(10_000, 1);
+    }
+
+    /// The long run of `cargo xtask fuzz` (10⁶ fragments).
+    #[test]
+    #[ignore = "long: run by `cargo xtask fuzz`"]
+    fn a_million_arbitrary_fragments() {
+        run(1_000_000, 2);
+    }
+}

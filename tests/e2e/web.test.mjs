@@ -27,6 +27,17 @@ test('lecture mode from the fragment and the L key; the state says so', async ()
   assert.deepEqual(errors, []);
 });
 
+test('a minimal panel for the lecturer: views=… shows only the chosen views', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,20,89.5,10&lecture=1&views=euler' });
+  assert.deepEqual((await page.evaluate(() => window.rotlab.state())).views, ['euler']);
+  await settle(page);
+  await screenshot(page, 'lecture-minimal-panel');
+  assert.match(await page.evaluate(() => window.rotlab.set('views=euler,bogus')), /unknown view 'bogus'/);
+  assert.equal(await page.evaluate(() => window.rotlab.set('views=all')), null);
+  assert.equal((await page.evaluate(() => window.rotlab.state())).views.length, 7);
+  assert.deepEqual(errors, []);
+});
+
 test('rotlab.on("change") reports every change', async () => {
   const { page, errors } = await open(browser);
   const seen = await page.evaluate(async () => {

@@ -92,7 +92,7 @@ impl RotlabApp {
         json.pop();
         let _ = write!(
             json,
-            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"lecture\":{},\"embed\":{}}}",
+            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"lecture\":{},\"embed\":{},\"views\":[{}]}}",
             f64::from(self.camera.yaw.to_degrees()),
             f64::from(self.camera.pitch.to_degrees()),
             f64::from(self.camera.distance),
@@ -100,6 +100,13 @@ impl RotlabApp {
             self.state
                 .embed
                 .map_or_else(|| "null".to_owned(), |e| format!("\"{}\"", e.name())),
+            self.state
+                .views
+                .names()
+                .iter()
+                .map(|n| format!("\"{n}\""))
+                .collect::<Vec<_>>()
+                .join(","),
         );
         json
     }

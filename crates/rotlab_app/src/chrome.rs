@@ -1,7 +1,7 @@
 //! Everything around the panel and the scene: the top bar, keyboard shortcuts and their "?"
 //! overlay, lecture mode and themes. These produce [`Command`]s; the app carries them out.
 
-use crate::state::{AppState, Edit, LabKind};
+use crate::state::{AppState, Edit, LabKind, PanelView};
 
 /// Keyboard shortcuts, as listed in the "?" overlay and the README.
 pub const SHORTCUTS: [(&str, &str); 12] = [
@@ -112,6 +112,17 @@ pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
                     }
                 }
             });
+        ui.menu_button("Views", |ui| {
+            ui.label("Show in the panel:");
+            for view in PanelView::ALL {
+                let mut on = state.views.contains(view);
+                if ui.checkbox(&mut on, view.name()).changed() {
+                    out.push(Command::Edit(Edit::Views(state.views.with(view, on))));
+                }
+            }
+        })
+        .response
+        .on_hover_text("choose the views of the panel: a minimal panel for a lecture (&views=…)");
         let mut button =
             |ui: &mut egui::Ui, enabled: bool, label: &str, hint: &str, command: Command| {
                 if ui

@@ -7,7 +7,7 @@
 mod options;
 mod snapshot;
 
-pub use options::{EmbedMode, LabKind};
+pub use options::{EmbedMode, LabKind, PanelView, PanelViews};
 pub use snapshot::Snapshot;
 
 use rotlab_core::text::{self, FragmentSpec};
@@ -36,6 +36,8 @@ pub enum Edit {
     Lab(Option<LabKind>),
     /// Lecture mode on or off (large type, thick lines, high contrast).
     Lecture(bool),
+    /// Which views the panel shows (a lecturer's minimal panel).
+    Views(PanelViews),
 }
 
 /// The application state that is persisted, shared in the URL and exposed to JS.
@@ -51,6 +53,8 @@ pub struct AppState {
     pub lecture: bool,
     /// Embedded in another page (`&embed=…`): scene only, or scene and one view.
     pub embed: Option<EmbedMode>,
+    /// The views the panel shows (`&views=…`; all by default).
+    pub views: PanelViews,
     undo: Vec<Rotation>,
     redo: Vec<Rotation>,
 }
@@ -63,6 +67,7 @@ impl Default for AppState {
             lab: None,
             lecture: false,
             embed: None,
+            views: PanelViews::ALL,
             undo: Vec::new(),
             redo: Vec::new(),
         }
@@ -90,6 +95,7 @@ impl AppState {
             }
             Edit::Lab(lab) => self.lab = lab,
             Edit::Lecture(on) => self.lecture = on,
+            Edit::Views(views) => self.views = views,
         }
     }
 
@@ -136,6 +142,9 @@ impl AppState {
         if let Some(on) = options.lecture {
             self.apply(Edit::Lecture(on));
         }
+        if let Some(views) = options.views {
+            self.apply(Edit::Views(views));
+        }
         if let Some(embed) = options.embed {
             self.embed = embed.0;
         }
@@ -158,6 +167,12 @@ impl AppState {
         }
         if self.lecture {
             f.push_str("&lecture=1");
+        }
+        if self.views != PanelViews::ALL {
+            f.push_str("&views=");
+            let names = self.views.names();
+            f.push_str(if names.is_empty() { "none" } else { "" });
+            f.push_str(&names.join(","));
         }
         if let Some(embed) = self.embed {
             f.push_str("&embed=");
@@ -185,6 +200,7 @@ mod tests {
         for bad in [
             "lab=nope",
             "lecture=maybe",
+            "views=euler,nope",
             "embed=sideways",
             "q=1,0,0,0&lab=nope",
             "q=1,2,3",
@@ -212,6 +228,7 @@ mod tests {
         assert_eq!(t.lab, Some(LabKind::Interp));
         assert!(t.lecture);
         assert_eq!(t.embed, Some(EmbedMode::Euler));
+        assert_eq!(t.views.names(), ["quaternion", "matrix"]);
     }
 
     #[test]
@@ -239,11 +256,11 @@ mod fuzz {
     use super::AppState;
     use rotlab_core::SplitMix64;
 
-    const PIECES: [&str; 40] = [
-        "q=", "m=", "euler=", "axis=", "angle=", "conv=", "lab=", "lecture=", "embed=", "&", "#",
-        ",", "=", "%2C", "%", "%zz", "1", "-0", "0", "1e308", "1e309", "nan", "inf", "-inf", "0.5",
-        "xyz", "ZYX", "zxz", "xyq", "interp", "2d", "tour", "none", "matrix", "1,0,0,0", " ", "γ",
-        "\u{0}", "👍", "[1, 2]",
+    const PIECES: [&str; 41] = [
+        "q=", "m=", "euler=", "axis=", "angle=", "conv=", "lab=", "lecture=", "embed=", "views=",
+        "&", "#", ",", "=", "%2C", "%", "%zz", "1", "-0", "0", "1e308", "1e309", "nan", "inf",
+        "-inf", "0.5", "xyz", "ZYX", "zxz", "xyq", "interp", "2d", "tour", "none", "matrix",
+        "1,0,0,0", " ", "γ", "\u{0}", "👍", "[1, 2]",
     ];
 
     fn arbitrary(rng: &mut SplitMix64) -> String {
@@ -267,6 +284,7 @@ mod fuzz {
                 state.lab,
                 state.lecture,
                 state.embed,
+                state.views,
             );
             match state.apply_fragment(&s) {
                 Ok(()) => {}
@@ -278,6 +296,7 @@ mod fuzz {
                         state.lab,
                         state.lecture,
                         state.embed,
+                        state.views,
                     );
                     assert_eq!(
                         after, before,

@@ -100,6 +100,7 @@ pub(super) struct FragmentOptions {
     pub lab: Option<Setting<LabKind>>,
     pub lecture: Option<bool>,
     pub embed: Option<Setting<EmbedMode>>,
+    pub views: Option<PanelViews>,
 }
 
 impl FragmentOptions {
@@ -146,9 +147,10 @@ impl FragmentOptions {
                         ),
                     }));
                 }
+                "views" => options.views = Some(PanelViews::parse(value)?),
                 other => {
                     return Err(format!(
-                        "unknown key '{}' (expected q, m, euler, axis and angle, conv, lab, lecture or embed)",
+                        "unknown key '{}' (expected q, m, euler, axis and angle, conv, lab, lecture, embed or views)",
                         clip(other)
                     ));
                 }
@@ -165,5 +167,118 @@ fn clip(s: &str) -> String {
         s.to_owned()
     } else {
         format!("{}…", s.chars().take(MAX).collect::<String>())
+    }
+}
+
+/// A view of the panel that a lecturer can show or hide (`&views=euler,quaternion`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PanelView {
+    /// `euler`: the Euler angles with the convention picker and the gimbal-lock meter.
+    Euler,
+    /// `quaternion`: w, x, y, z, the polar form and −q.
+    Quaternion,
+    /// `matrix`: the rotation matrix.
+    Matrix,
+    /// `axis-angle`: axis and angle.
+    AxisAngle,
+    /// `rotation-vector`: the rotation vector θ·u.
+    RotationVector,
+    /// `paste`: the paste box.
+    Paste,
+    /// `copy`: "copy as" for other libraries.
+    Copy,
+}
+
+impl PanelView {
+    /// Every view, top to bottom.
+    pub const ALL: [PanelView; 7] = [
+        PanelView::Euler,
+        PanelView::Quaternion,
+        PanelView::Matrix,
+        PanelView::AxisAngle,
+        PanelView::RotationVector,
+        PanelView::Paste,
+        PanelView::Copy,
+    ];
+
+    /// The name used in `&views=…` and `rotlab.state().views`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            PanelView::Euler => "euler",
+            PanelView::Quaternion => "quaternion",
+            PanelView::Matrix => "matrix",
+            PanelView::AxisAngle => "axis-angle",
+            PanelView::RotationVector => "rotation-vector",
+            PanelView::Paste => "paste",
+            PanelView::Copy => "copy",
+        }
+    }
+
+    fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+}
+
+/// The set of panel views shown (all by default).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PanelViews(u8);
+
+impl PanelViews {
+    /// Every view shown.
+    pub const ALL: PanelViews = PanelViews(0b111_1111);
+
+    /// Whether `view` is shown.
+    #[must_use]
+    pub fn contains(self, view: PanelView) -> bool {
+        self.0 & view.bit() != 0
+    }
+
+    /// This set with `view` shown (`on`) or hidden.
+    #[must_use]
+    pub fn with(self, view: PanelView, on: bool) -> PanelViews {
+        if on {
+            PanelViews(self.0 | view.bit())
+        } else {
+            PanelViews(self.0 & !view.bit())
+        }
+    }
+
+    /// The names of the shown views, top to bottom.
+    #[must_use]
+    pub fn names(self) -> Vec<&'static str> {
+        PanelView::ALL
+            .into_iter()
+            .filter(|v| self.contains(*v))
+            .map(PanelView::name)
+            .collect()
+    }
+
+    /// Parses `euler,quaternion` (also `all` and `none`).
+    fn parse(list: &str) -> Result<PanelViews, String> {
+        match list {
+            "all" => return Ok(PanelViews::ALL),
+            "none" | "" => return Ok(PanelViews(0)),
+            _ => {}
+        }
+        list.split(',').try_fold(PanelViews(0), |set, name| {
+            PanelView::ALL
+                .into_iter()
+                .find(|v| v.name() == name.trim())
+                .map(|v| set.with(v, true))
+                .ok_or_else(|| {
+                    format!(
+                        "views: unknown view '{}' (use all, none, or a list of {})",
+                        clip(name),
+                        PanelViews::ALL.names().join(", ")
+                    )
+                })
+        })
+    }
+}
+
+impl Default for PanelViews {
+    fn default() -> Self {
+        PanelViews::ALL
     }
 }

@@ -19,7 +19,7 @@ pub use euler::{angle_range_degrees, convention_choice_label};
 use egui::{Color32, RichText, TextStyle};
 use rotlab_core::Rotation;
 
-use crate::state::{AppState, Edit, EmbedMode, Snapshot};
+use crate::state::{AppState, Edit, EmbedMode, PanelView, Snapshot};
 
 /// Greek names of the three Euler angles; angle i belongs to the i-th letter of the convention.
 pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
@@ -171,7 +171,10 @@ pub fn panel(
         "One rotation, every way. Active, right-handed, acting on column vectors: v' = R v. \
          Edit any view; the others follow.",
     );
-    for section in Section::ALL {
+    for section in Section::ALL
+        .into_iter()
+        .filter(|s| state.views.contains(s.view()))
+    {
         let response = egui::CollapsingHeader::new(section.title())
             .default_open(true)
             .show(ui, |ui| section.show(ui, rotation, snapshot, panel));
@@ -202,6 +205,19 @@ impl Section {
         Section::Paste,
         Section::Copy,
     ];
+
+    /// The lecturer's switch for this section (`&views=…`).
+    fn view(self) -> PanelView {
+        match self {
+            Section::Euler => PanelView::Euler,
+            Section::Quaternion => PanelView::Quaternion,
+            Section::Matrix => PanelView::Matrix,
+            Section::AxisAngle => PanelView::AxisAngle,
+            Section::RotationVector => PanelView::RotationVector,
+            Section::Paste => PanelView::Paste,
+            Section::Copy => PanelView::Copy,
+        }
+    }
 
     fn title(self) -> &'static str {
         match self {

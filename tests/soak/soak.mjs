@@ -14,8 +14,11 @@ const framesIn = async (ms) => {
   await page.waitForTimeout(ms);
   return (await page.evaluate(() => window.rotlab.frames())) - f0;
 };
-if ((await framesIn(1500)) === 0) await page.keyboard.press('Space');
-if ((await framesIn(3000)) === 0) {
+// Space plays the open lab (a software GPU under load may draw only a few frames a second).
+if ((await framesIn(3000)) === 0) await page.keyboard.press('Space');
+let playing = false;
+for (let i = 0; i < 10 && !playing; i++) playing = (await framesIn(2000)) > 0;
+if (!playing) {
   console.error('soak: the spline animation does not play');
   process.exit(1);
 }

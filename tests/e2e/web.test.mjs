@@ -198,3 +198,33 @@ test('nothing lost: the state survives a reload through the URL fragment', async
   assert.equal(after.lecture, true);
   assert.deepEqual(errors, []);
 });
+
+test('a panic shows a visible message with a reload link over the last frame', async () => {
+  // The release app offers no way to panic on purpose, so the test stands in for eframe's panic
+  // handler: the served wasm-bindgen glue reports a panic message once `window.__test_panic` is set.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.route('**/pkg/rotlab.js', async (route) => {
+    const response = await route.fetch();
+    const body = `${await response.text()}
+WebHandle.prototype.panic_message = function () { return window.__test_panic; };`;
+    await route.fulfill({ response, body });
+  });
+  const page = await context.newPage();
+  await page.goto(`${BASE_URL}?backend=${process.env.ROTLAB_BACKEND || 'webgl2'}#euler=xyz,30,20,10`);
+  await page.evaluate(() => window.rotlab.ready);
+  await page.evaluate(() => { window.__test_panic = 'index out of bounds: <b>not html</b>'; });
+  await page.waitForFunction(() => document.getElementById('rotlab_status').className === 'error', null, { timeout: 5000 });
+  const status = await page.evaluate(() => {
+    const s = document.getElementById('rotlab_status');
+    return { text: s.textContent, bold: s.querySelectorAll('b').length, link: s.querySelector('a')?.textContent };
+  });
+  assert.match(status.text, /internal error: index out of bounds: <b>not html<\/b>/);
+  assert.equal(status.bold, 0, 'the message is text, not HTML');
+  assert.equal(status.link, 'Reload rotlab');
+  const png = await screenshot(page, 'panic-message');
+  assert.ok(distinctColours(png, [0, 0, png.width, png.height]) > 5, 'not a blank page');
+  await page.click('text=Reload rotlab');
+  await page.evaluate(() => window.rotlab.ready);
+  assert.ok(Math.abs((await page.evaluate(() => window.rotlab.state())).euler.degrees[0] - 30) < 1e-9, 'reload keeps the rotation');
+  await context.close();
+});

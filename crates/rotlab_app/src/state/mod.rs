@@ -270,6 +270,18 @@ mod fuzz {
             .collect()
     }
 
+    /// Everything a fragment can change.
+    fn everything(state: &AppState) -> impl PartialEq + std::fmt::Debug + use<> {
+        (
+            state.world_from_body.wxyz(),
+            state.convention,
+            state.lab,
+            state.lecture,
+            state.embed,
+            state.views,
+        )
+    }
+
     fn run(cases: u64, seed: u64) {
         let mut rng = SplitMix64::new(seed);
         let mut state = AppState::default();
@@ -278,26 +290,12 @@ mod fuzz {
             .expect("valid");
         for _ in 0..cases {
             let s = arbitrary(&mut rng);
-            let before = (
-                state.world_from_body.wxyz(),
-                state.convention,
-                state.lab,
-                state.lecture,
-                state.embed,
-                state.views,
-            );
+            let before = everything(&state);
             match state.apply_fragment(&s) {
                 Ok(()) => {}
                 Err(message) => {
                     assert!(!message.is_empty(), "empty message for {s:?}");
-                    let after = (
-                        state.world_from_body.wxyz(),
-                        state.convention,
-                        state.lab,
-                        state.lecture,
-                        state.embed,
-                        state.views,
-                    );
+                    let after = everything(&state);
                     assert_eq!(
                         after, before,
                         "{s:?} was rejected ({message}) but changed the state"

@@ -257,15 +257,7 @@ fn build_hello() -> Result<PathBuf> {
         std::fs::remove_dir_all(&out)
             .map_err(|e| format!("cannot clear {}: {e}", out.display()))?;
     }
-    wasm_bindgen_cli_support::Bindgen::new()
-        .input_path(&wasm)
-        .web(true)
-        .map_err(|e| format!("wasm-bindgen: {e}"))?
-        .omit_default_module_path(false)
-        .typescript(false)
-        .out_name("hello")
-        .generate(out.join("pkg"))
-        .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
+    crate::bindgen(&wasm, "hello", &out.join("pkg"))?;
     for file in ["index.html", "hello.js"] {
         let from = root().join("crates/hello/web").join(file);
         std::fs::copy(&from, out.join(file))

@@ -41,15 +41,25 @@ fn main() {
     }
 }
 
-fn minutes_arg(args: &[String]) -> Result<f64> {
-    match args.iter().position(|a| a == "--minutes") {
-        None => Ok(10.0),
+/// The value after `--name`, or `default` when the flag is absent.
+fn flag<T: std::str::FromStr>(
+    args: &[String],
+    name: &str,
+    default: T,
+    ok: impl Fn(&T) -> bool,
+) -> Result<T> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(default),
         Some(i) => args
             .get(i + 1)
-            .and_then(|m| m.parse().ok())
-            .filter(|m: &f64| m.is_finite() && *m > 0.0)
-            .ok_or_else(|| "--minutes needs a positive number".to_owned()),
+            .and_then(|v| v.parse().ok())
+            .filter(|v| ok(v))
+            .ok_or_else(|| format!("{name} needs a valid value")),
     }
+}
+
+fn minutes_arg(args: &[String]) -> Result<f64> {
+    flag(args, "--minutes", 10.0, |m: &f64| m.is_finite() && *m > 0.0)
 }
 
 /// 10⁶ arbitrary strings through every parser: the core's text parsers (a dev build, so a panic
@@ -94,13 +104,7 @@ fn soak(minutes: f64) -> Result {
 }
 
 fn port_arg(args: &[String]) -> Result<u16> {
-    match args.iter().position(|a| a == "--port") {
-        None => Ok(8080),
-        Some(i) => args
-            .get(i + 1)
-            .and_then(|p| p.parse().ok())
-            .ok_or_else(|| "--port needs a number".to_owned()),
-    }
+    flag(args, "--port", 8080, |_| true)
 }
 
 fn root() -> PathBuf {
@@ -174,15 +178,7 @@ fn build_dist() -> Result<PathBuf> {
         wasm.display(),
         pkg.display()
     );
-    wasm_bindgen_cli_support::Bindgen::new()
-        .input_path(&wasm)
-        .web(true)
-        .map_err(|e| format!("wasm-bindgen: {e}"))?
-        .omit_default_module_path(false)
-        .typescript(false)
-        .out_name("rotlab")
-        .generate(&pkg)
-        .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
+    bindgen(&wasm, "rotlab", &pkg)?;
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
     copy_dir(&root.join("assets"), &dist.join("assets"))?;
@@ -245,6 +241,20 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
         (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
     })
+}
+
+/// wasm-bindgen (as a library) for the web: `out/NAME.js` and `out/NAME_bg.wasm`.
+pub(crate) fn bindgen(wasm: &Path, name: &str, out: &Path) -> Result {
+    wasm_bindgen_cli_support::Bindgen::new()
+        .input_path(wasm)
+        .web(true)
+        .map_err(|e| format!("wasm-bindgen: {e}"))?
+        // Without this, init() has no default wasm URL.
+        .omit_default_module_path(false)
+        .typescript(false)
+        .out_name(name)
+        .generate(out)
+        .map_err(|e| format!("wasm-bindgen: {e:#}"))
 }
 
 fn copy_file(from: &Path, to: &Path) -> Result {

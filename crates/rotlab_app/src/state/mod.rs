@@ -218,8 +218,10 @@ mod tests {
     #[test]
     fn fragment_round_trips_exactly() {
         let mut s = AppState::default();
-        s.apply_fragment("euler=ZYX,12.5,-33,71&lab=interp&lecture=1&embed=euler")
-            .expect("valid");
+        s.apply_fragment(
+            "euler=ZYX,12.5,-33,71&lab=interp&lecture=1&embed=euler&views=quaternion,matrix",
+        )
+        .expect("valid");
         let mut t = AppState::default();
         t.apply_fragment(&s.fragment())
             .expect("own fragment parses");

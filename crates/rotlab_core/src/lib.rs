@@ -111,6 +111,7 @@
 #![warn(missing_docs)]
 
 pub mod align;
+mod conjugation;
 mod eigen;
 mod error;
 mod euler;
@@ -121,6 +122,7 @@ mod rotation;
 mod rotation2;
 pub mod text;
 
+pub use conjugation::Conjugation;
 pub use error::RotationError;
 pub use euler::{Axis, EulerAngles, EulerConvention, GimbalReport, GimbalRing, Surviving};
 pub use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};

@@ -22,11 +22,6 @@ impl Default for ApplyLab {
     }
 }
 
-/// The pure quaternion `0 + v`.
-fn pure(v: DVec3) -> DQuat {
-    DQuat::from_xyzw(v.x, v.y, v.z, 0.0)
-}
-
 /// `(w, x, y, z)` of a quaternion that need not be unit.
 fn q_text(q: DQuat) -> String {
     format!("({:.5}, {:.5}, {:.5}, {:.5})", q.w, q.x, q.y, q.z)
@@ -54,33 +49,34 @@ impl ApplyLab {
         ui.separator();
 
         let v = self.v;
-        let q = r.quat();
-        let (a, b) = (q.w, DVec3::new(q.x, q.y, q.z));
+        let c = r.conjugation(v);
+        let a = c.q.w;
         ui.strong("1. The quaternion of T and the pure quaternion of v");
-        ui.monospace(format!("q = a + b = {}", q_text(q)));
-        ui.monospace(format!("p = 0 + v = {}", q_text(pure(v))));
+        ui.monospace(format!("q = a + b = {}", q_text(c.q)));
+        ui.monospace(format!("p = 0 + v = {}", q_text(c.p)));
         ui.label(
             egui::RichText::new("2. Conjugate: q·p·q⁻¹")
                 .monospace()
                 .strong(),
         );
-        let qp = q * pure(v);
-        ui.monospace(format!("q·p      = {}", q_text(qp)));
+        ui.monospace(format!("q·p      = {}", q_text(c.qp)));
         ui.label("  = (−b·v) + (a v + b×v)");
-        let inv = r.inverse().quat();
-        ui.monospace(format!("q⁻¹ = a − b = {}", q_text(inv)));
-        let conj = qp * inv;
-        ui.monospace(format!("q·p·q⁻¹ = {}", q_text(conj)));
-        common::number(ui, "real part of q·p·q⁻¹", conj.w);
-        let by_quaternions = DVec3::new(conj.x, conj.y, conj.z);
+        ui.monospace(format!("q⁻¹ = a − b = {}", q_text(c.q_inverse)));
+        ui.monospace(format!("q·p·q⁻¹ = {}", q_text(c.qpq)));
+        common::number(ui, "real part of q·p·q⁻¹", c.qpq.w);
+        let by_quaternions = DVec3::new(c.qpq.x, c.qpq.y, c.qpq.z);
 
         ui.strong("3. The notes' formula v + 2a(b×v) − 2(b×v)×b");
-        let bxv = b.cross(v);
-        ui.monospace(format!("b×v         = {}", vec_text(bxv, 5)));
-        ui.monospace(format!("2a(b×v)     = {}", vec_text(2.0 * a * bxv, 5)));
-        let bxvxb = bxv.cross(b);
-        ui.monospace(format!("(b×v)×b     = {}", vec_text(bxvxb, 5)));
-        let by_formula = v + 2.0 * a * bxv - 2.0 * bxvxb;
+        ui.monospace(format!("b×v         = {}", vec_text(c.b_cross_v, 5)));
+        ui.monospace(format!(
+            "2a(b×v)     = {}",
+            vec_text(2.0 * a * c.b_cross_v, 5)
+        ));
+        ui.monospace(format!(
+            "(b×v)×b     = {}",
+            vec_text(c.b_cross_v_cross_b, 5)
+        ));
+        let by_formula = c.by_formula;
         ui.monospace(format!(
             "v + 2a(b×v) − 2(b×v)×b = {}",
             vec_text(by_formula, 6)

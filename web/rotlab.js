@@ -16,8 +16,10 @@ let rejectReady;
 const ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
 ready.catch(() => {}); // a failed start is shown on the page; don't also report it as unhandled
 
-function fragment() {
-  return window.location.hash.replace(/^#/, ''); // the core percent-decodes
+// The fragment of `url` (default: the address bar), without '#'; the core percent-decodes.
+function fragment(url = window.location.href) {
+  const hash = url.indexOf('#');
+  return hash < 0 ? '' : url.slice(hash + 1);
 }
 
 // Plain text only: nothing from the URL or the app is ever inserted as HTML.
@@ -166,7 +168,9 @@ async function main() {
     rejectReady(e);
     return;
   }
-  window.addEventListener('hashchange', () => handle.hash_changed(fragment()));
+  // The event's own newURL, not location.hash: hashchange is queued, and a frame that runs
+  // before it may already have written the previous state back into the address bar.
+  window.addEventListener('hashchange', (event) => handle.hash_changed(fragment(event.newURL)));
   waitForFirstFrame();
   watchForPanic();
 }

@@ -52,6 +52,13 @@ test('#q=… in the URL on load sets the state, and hashchange applies a new one
   state = await page.evaluate(() => window.rotlab.state());
   close(state.quaternion[0], Math.SQRT1_2, 1e-15, 'w');
   close(state.quaternion[3], Math.SQRT1_2, 1e-15, 'z');
+  // hashchange is queued: a frame may write the previous state back into the address bar
+  // before it fires. The new fragment must still win (the event's newURL, not location.hash).
+  await page.evaluate(() => {
+    window.location.hash = 'axis=1,0,0&angle=60';
+    window.history.replaceState(null, '', '#q=1,0,0,0');
+  });
+  await page.waitForFunction(() => Math.abs(window.rotlab.state().axis_angle.degrees - 60) < 1e-9);
   assert.deepEqual(errors, []);
 });
 

@@ -45,6 +45,7 @@ impl RotlabApp {
     /// Creates the app, its GPU resources, and applies an initial URL fragment (if any).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, fragment: Option<&str>) -> Self {
+        crate::fonts::install(&cc.egui_ctx);
         let backend = cc.wgpu_render_state.as_ref().map_or_else(
             || "none".to_owned(),
             |rs| {

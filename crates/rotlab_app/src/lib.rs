@@ -4,6 +4,7 @@
 pub mod app;
 pub mod chrome;
 pub mod export;
+pub mod fonts;
 pub mod labs;
 pub mod scene;
 pub mod state;

@@ -11,6 +11,8 @@ fn harness() -> Harness<'static, OrbitCamera> {
         .with_size([640.0, 480.0])
         // Short steps, so two clicks can make a double-click.
         .with_step_dt(1.0 / 60.0)
+        // The app's own fonts (the axis labels are text).
+        .with_context_setup(rotlab_app::fonts::install)
         .build_ui_state(
             move |ui, camera: &mut OrbitCamera| {
                 scene::show(ui, camera, &desc);

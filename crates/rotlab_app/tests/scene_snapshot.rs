@@ -20,6 +20,8 @@ fn harness(desc: SceneDesc, size: [f32; 2], pixels_per_point: f32) -> Harness<'s
         .with_size(size)
         .with_pixels_per_point(pixels_per_point)
         .renderer(WgpuTestRenderer::from_render_state(render_state))
+        // The app's own fonts (the axis and angle labels are text).
+        .with_context_setup(rotlab_app::fonts::install)
         .build_ui(move |ui| {
             scene::show(ui, &mut camera, &desc);
         });

@@ -21,9 +21,9 @@ const FORBIDDEN_IN_CORE: [&str; 5] = ["wgpu", "egui", "eframe", "winit", "wasm-b
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("build" | "dist") => build_dist().map(|_| ()),
+        Some("build" | "dist") => build_dist_with(profile_arg(&args)).map(|_| ()),
         Some("serve") => port_arg(&args).and_then(|port| {
-            let dist = build_dist()?;
+            let dist = build_dist_with(profile_arg(&args))?;
             serve::serve_forever(&dist, port)
         }),
         Some("test") => test(),
@@ -31,7 +31,7 @@ fn main() {
         Some("fuzz") => fuzz(),
         Some("soak") => minutes_arg(&args).and_then(soak),
         _ => Err(
-            "usage: cargo xtask <build|dist|serve [--port N]|test|bench [--no-build]|fuzz|soak [--minutes N]>"
+            "usage: cargo xtask <build|dist [--profiling]|serve [--port N] [--profiling]|test|bench [--no-build]|fuzz|soak [--minutes N]>"
                 .to_owned(),
         ),
     };
@@ -141,8 +141,23 @@ fn cargo(args: &[&str]) -> Result {
     run(&cargo_program(), args)
 }
 
-/// Builds the app for the web and assembles `dist/`. Returns the path of `dist/`.
+/// `--profiling`: the `profiling` cargo profile (release with function names kept, so a browser
+/// profile or a size breakdown names Rust functions); else `release`.
+fn profile_arg(args: &[String]) -> &'static str {
+    if args.iter().any(|a| a == "--profiling") {
+        "profiling"
+    } else {
+        "release"
+    }
+}
+
+/// Builds the app for the web (release profile) and assembles `dist/`. Returns the path of `dist/`.
 fn build_dist() -> Result<PathBuf> {
+    build_dist_with("release")
+}
+
+/// [`build_dist`] with the cargo profile `profile` (`release` or `profiling`).
+fn build_dist_with(profile: &str) -> Result<PathBuf> {
     // The build id shown in the UI ("rotlab 0.1.0 (abc1234)") names the commit.
     let build_id = git_short_hash().unwrap_or_else(|| "dev build".to_owned());
     // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so link).
@@ -150,7 +165,8 @@ fn build_dist() -> Result<PathBuf> {
         &cargo_program(),
         &[
             "rustc",
-            "--release",
+            "--profile",
+            profile,
             "--target",
             WASM_TARGET,
             "-p",
@@ -166,7 +182,7 @@ fn build_dist() -> Result<PathBuf> {
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
     let wasm = target_dir
         .join(WASM_TARGET)
-        .join("release")
+        .join(profile)
         .join("rotlab_app.wasm");
     let dist = root.join("dist");
     if dist.exists() {
@@ -181,7 +197,8 @@ fn build_dist() -> Result<PathBuf> {
     bindgen(&wasm, "rotlab", &pkg)?;
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
-    copy_dir(&root.join("assets"), &dist.join("assets"))?;
+    // The fonts are compiled into the wasm (rotlab_app/src/fonts.rs); the page never fetches them.
+    copy_dir_except(&root.join("assets"), &dist.join("assets"), &["fonts"])?;
     write_service_worker(&dist)?;
     let size = std::fs::metadata(pkg.join("rotlab_bg.wasm")).map_or(0, |m| m.len());
     eprintln!(
@@ -264,10 +281,18 @@ fn copy_file(from: &Path, to: &Path) -> Result {
 }
 
 fn copy_dir(from: &Path, to: &Path) -> Result {
+    copy_dir_except(from, to, &[])
+}
+
+/// [`copy_dir`] without the entries of `from` named in `skip` (at the top level only).
+fn copy_dir_except(from: &Path, to: &Path, skip: &[&str]) -> Result {
     std::fs::create_dir_all(to).map_err(|e| format!("cannot create {}: {e}", to.display()))?;
     let entries =
         std::fs::read_dir(from).map_err(|e| format!("cannot read {}: {e}", from.display()))?;
     for entry in entries.flatten() {
+        if skip.iter().any(|s| entry.file_name() == *s) {
+            continue;
+        }
         let path = entry.path();
         let dest = to.join(entry.file_name());
         if path.is_dir() {

@@ -8,6 +8,7 @@
 //! and depth textures, resolved, and then copied into egui's pass by a tiny blit pipeline.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use eframe::egui_wgpu::wgpu;
 use glam::{Mat4, Vec3};
@@ -40,8 +41,8 @@ pub struct FrameInput<'a> {
     pub view_proj: Mat4,
     /// Camera position (world).
     pub eye: Vec3,
-    /// Meshes to draw.
-    pub geometry: &'a SceneGeometry,
+    /// Meshes to draw; uploaded only when this is not the `Arc` the view drew last.
+    pub geometry: &'a Arc<SceneGeometry>,
 }
 
 /// A vertex + index buffer pair that grows when a frame needs more room.
@@ -135,6 +136,8 @@ struct View {
     translucent: MeshBuffers,
     ghost: MeshBuffers,
     targets: Option<Targets>,
+    /// The geometry in the buffers (kept so the same `Arc` is recognised, never reused).
+    uploaded: Option<Arc<SceneGeometry>>,
     /// egui pass number of the last `prepare`, to drop views that are no longer shown.
     last_pass: u64,
 }
@@ -366,6 +369,7 @@ impl SceneRenderer {
             translucent: MeshBuffers::new("rotlab scene translucent"),
             ghost: MeshBuffers::new("rotlab scene ghost"),
             targets: None,
+            uploaded: None,
             last_pass: 0,
         }
     }
@@ -422,10 +426,18 @@ impl SceneRenderer {
             light_dir: light.extend(0.0).to_array(),
         };
         queue.write_buffer(&view.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
-        view.opaque.upload(device, queue, &frame.geometry.opaque);
-        view.translucent
-            .upload(device, queue, &frame.geometry.translucent);
-        view.ghost.upload(device, queue, &frame.geometry.ghost);
+        if !view
+            .uploaded
+            .as_ref()
+            .is_some_and(|g| Arc::ptr_eq(g, frame.geometry))
+        {
+            let geometry = frame.geometry;
+            view.opaque.upload(device, queue, &geometry.opaque);
+            view.translucent
+                .upload(device, queue, &geometry.translucent);
+            view.ghost.upload(device, queue, &geometry.ghost);
+            view.uploaded = Some(Arc::clone(geometry));
+        }
 
         let Some(targets) = &view.targets else { return };
         let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));

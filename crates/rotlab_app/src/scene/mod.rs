@@ -133,19 +133,19 @@ pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> eg
         }
     }
 
-    let (geometry, labels) = content::build(desc);
+    let built = built_for(ui.ctx(), response.id, desc);
     let painter = ui.painter_at(rect);
     painter.add(egui_wgpu::Callback::new_paint_callback(
         rect,
         bridge::SceneCallback {
             rect,
-            geometry: Arc::new(geometry),
+            geometry: Arc::clone(&built.geometry),
             camera: camera.clone(),
             view_id: response.id.value(),
             pass_nr: ui.ctx().cumulative_pass_nr(),
         },
     ));
-    paint_labels(&painter, rect, camera, &labels);
+    paint_labels(&painter, rect, camera, &built.labels);
 
     if response.hovered() {
         ui.ctx().set_cursor_icon(if response.dragged() {
@@ -155,6 +155,59 @@ pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> eg
         });
     }
     response
+}
+
+/// The meshes and labels of one [`SceneDesc`], kept (per scene widget) while the description
+/// stays the same: orbiting or zooming only changes the camera, so it neither rebuilds the meshes
+/// nor uploads them again (the renderer skips the upload for the same `Arc`).
+#[derive(Clone)]
+struct Built {
+    /// The description they were built for, bit for bit (see [`same_desc`]).
+    desc: SceneDesc,
+    geometry: Arc<content::SceneGeometry>,
+    labels: Arc<Vec<content::Label>>,
+}
+
+/// The cached build for `desc` in widget `id`'s memory, rebuilt when `desc` changed.
+fn built_for(ctx: &egui::Context, id: egui::Id, desc: &SceneDesc) -> Built {
+    if let Some(built) = ctx.data(|d| d.get_temp::<Built>(id))
+        && same_desc(&built.desc, desc)
+    {
+        return built;
+    }
+    let (geometry, labels) = content::build(desc);
+    let built = Built {
+        desc: desc.clone(),
+        geometry: Arc::new(geometry),
+        labels: Arc::new(labels),
+    };
+    ctx.data_mut(|d| d.insert_temp(id, built.clone()));
+    built
+}
+
+/// Bit-for-bit equality of two descriptions (the quaternion's sign included, unlike
+/// `Rotation`'s `==`, which calls q and −q equal). Destructured, so a new field cannot be missed.
+fn same_desc(a: &SceneDesc, b: &SceneDesc) -> bool {
+    let key = |d: &SceneDesc| {
+        let SceneDesc {
+            world_from_body,
+            convention,
+            euler_angles: [a0, a1, a2],
+            gimbal_margin,
+            show_gimbal,
+            show_axis_angle,
+            show_ghost,
+            probe,
+        } = *d;
+        let q = world_from_body.quat();
+        (
+            [q.w, q.x, q.y, q.z, a0, a1, a2, gimbal_margin].map(f64::to_bits),
+            probe.map(|v| v.to_array().map(f64::to_bits)),
+            convention,
+            [show_gimbal, show_axis_angle, show_ghost],
+        )
+    };
+    key(a) == key(b)
 }
 
 /// Paints the axis letters over the scene, at the projected arrow tips.

@@ -152,20 +152,22 @@ function watchForPanic() {
 }
 
 async function main() {
-  if (!(await hasWebGpuOrWebGl2())) {
-    showMessage('rotlab needs WebGPU or WebGL2, and this browser offers neither. ' +
-      'Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.', false);
-    rejectReady(new Error('no WebGPU or WebGL2'));
-    return;
-  }
   const backend = new URLSearchParams(window.location.search).get('backend') || 'auto';
   try {
     wasm = await init();
     handle = new WebHandle();
     await handle.start(canvas, backend, fragment());
   } catch (e) {
-    showMessage(`rotlab could not start its graphics: ${e}`, true);
-    rejectReady(e);
+    // Only now ask why: probing WebGPU and WebGL2 up front would cost every visitor an extra
+    // adapter request before the app can start.
+    if (!(await hasWebGpuOrWebGl2())) {
+      showMessage('rotlab needs WebGPU or WebGL2, and this browser offers neither. ' +
+        'Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.', false);
+      rejectReady(new Error('no WebGPU or WebGL2'));
+    } else {
+      showMessage(`rotlab could not start its graphics: ${e}`, true);
+      rejectReady(e);
+    }
     return;
   }
   // The event's own newURL, not location.hash: hashchange is queued, and a frame that runs

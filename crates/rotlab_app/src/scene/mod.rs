@@ -242,3 +242,39 @@ fn paint_labels(
         );
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rotlab_core::Axis;
+
+    #[test]
+    fn an_unchanged_description_reuses_its_meshes_and_any_change_rebuilds_them() {
+        let ctx = egui::Context::default();
+        let id = egui::Id::unique("scene");
+        let desc = SceneDesc::new(
+            Rotation::elementary(Axis::Z, 0.7),
+            EulerConvention::NOTES_XYZ,
+        );
+        let first = built_for(&ctx, id, &desc);
+        let again = built_for(&ctx, id, &desc.clone());
+        assert!(Arc::ptr_eq(&first.geometry, &again.geometry));
+        assert!(Arc::ptr_eq(&first.labels, &again.labels));
+
+        let mut no_ghost = desc.clone();
+        no_ghost.show_ghost = false;
+        let rebuilt = built_for(&ctx, id, &no_ghost);
+        assert!(!Arc::ptr_eq(&first.geometry, &rebuilt.geometry));
+        assert!(rebuilt.geometry.ghost.is_empty());
+
+        // −q is the same rotation, but not the same bits: the cache does not guess.
+        let mut flipped = no_ghost.clone();
+        flipped.world_from_body = no_ghost.world_from_body.negated();
+        let flipped_built = built_for(&ctx, id, &flipped);
+        assert!(!Arc::ptr_eq(&rebuilt.geometry, &flipped_built.geometry));
+
+        // Another scene widget has its own entry.
+        let other = built_for(&ctx, egui::Id::unique("other scene"), &flipped);
+        assert!(!Arc::ptr_eq(&other.geometry, &flipped_built.geometry));
+    }
+}

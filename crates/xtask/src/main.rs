@@ -309,9 +309,11 @@ fn test() -> Result {
     ensure_system_packages()?;
     cargo(&["fmt", "--all", "--check"])?;
     check_core_layering()?;
+    // xtask natively (a check build of its own dependencies only); the web crates for wasm32.
     cargo(&[
         "clippy",
-        "--workspace",
+        "-p",
+        "xtask",
         "--all-targets",
         "--",
         "-D",
@@ -323,23 +325,54 @@ fn test() -> Result {
         "rotlab_app",
         "-p",
         "rotlab_core",
+        "-p",
+        "hello",
         "--target",
         WASM_TARGET,
         "--",
         "-D",
         "warnings",
     ])?;
-    // xtask and hello have no tests; leaving them out saves a debug build of wasm-bindgen.
-    cargo(&[
-        "test",
-        "--workspace",
-        "--exclude",
-        "xtask",
-        "--exclude",
-        "hello",
-    ])?;
+    // The test build is the native lint of the tested crates: clippy-driver, as cargo's
+    // workspace wrapper, compiles every target (benches and examples too) and lints it with
+    // `-D warnings`, so the dependencies are built once instead of once for clippy and once for
+    // the tests. xtask and hello have no tests; leaving them out saves a debug build of
+    // wasm-bindgen and keeps hello's default fonts out of the app's test build.
+    let clippy_driver = clippy_driver()?;
+    let lint_env = [
+        ("RUSTC_WORKSPACE_WRAPPER", clippy_driver.as_str()),
+        (
+            "CLIPPY_ARGS",
+            "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
+        ),
+    ];
+    let tested = ["--workspace", "--exclude", "xtask", "--exclude", "hello"];
+    let mut build = vec!["test", "--no-run", "--all-targets"];
+    build.extend(tested);
+    run_with_env(&cargo_program(), &build, &lint_env)?;
+    let mut test = vec!["test"];
+    test.extend(tested);
+    run_with_env(&cargo_program(), &test, &lint_env)?;
     let dist = build_dist()?;
     browser_tests(&dist)
+}
+
+/// The pinned toolchain's `clippy-driver` (rust-toolchain.toml lists the clippy component).
+fn clippy_driver() -> Result<String> {
+    let out = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cannot run rustc: {e}"))?;
+    let sysroot = String::from_utf8_lossy(&out.stdout).trim().to_owned();
+    let driver = Path::new(&sysroot).join("bin").join("clippy-driver");
+    if out.status.success() && driver.exists() {
+        Ok(driver.to_string_lossy().into_owned())
+    } else {
+        Err(format!(
+            "no clippy-driver in {sysroot}/bin: `rustup component add clippy`"
+        ))
+    }
 }
 
 /// Debian's Chromium drives the browser tests; Mesa's lavapipe renders the native snapshots.

@@ -17,6 +17,7 @@ test(`the page renders the scene on ${BACKEND} and reports its state`, async () 
   assert.equal(state.backend, BACKEND);
   assert.deepEqual(state.quaternion, [1, 0, 0, 0]);
   assert.equal(state.euler.seq, 'xyz');
+  assert.ok([1, 4].includes(state.msaa), `msaa ${state.msaa}`);
   await settle(page);
   const png = await screenshot(page, `skeleton-${BACKEND}`);
   // The scene (right of the panel) is not blank and shows the body's axis colours.

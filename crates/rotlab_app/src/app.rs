@@ -30,6 +30,8 @@ pub struct RotlabApp {
     pub frame_ms: std::collections::VecDeque<f32>,
     /// Name of the graphics backend: "webgpu", "webgl2", "vulkan", … or "none".
     pub backend: String,
+    /// Samples per pixel of the 3D scene: 4 on a GPU, 1 on a software rasteriser, 0 without one.
+    pub msaa_samples: u32,
     /// The "?" overlay is open.
     pub show_help: bool,
     /// Dark theme (the default: it suits a projector and the scene).
@@ -46,11 +48,11 @@ impl RotlabApp {
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, fragment: Option<&str>) -> Self {
         crate::fonts::install(&cc.egui_ctx);
-        let backend = cc.wgpu_render_state.as_ref().map_or_else(
-            || "none".to_owned(),
+        let (backend, msaa_samples) = cc.wgpu_render_state.as_ref().map_or_else(
+            || ("none".to_owned(), 0),
             |rs| {
-                scene::init(rs);
-                backend_name(rs.adapter.get_info().backend)
+                let samples = scene::init(rs);
+                (backend_name(rs.adapter.get_info().backend), samples)
             },
         );
         let mut app = Self {
@@ -62,6 +64,7 @@ impl RotlabApp {
             frames: 0,
             frame_ms: std::collections::VecDeque::with_capacity(FRAME_HISTORY),
             backend,
+            msaa_samples,
             show_help: false,
             dark: true,
             scene_rect: egui::Rect::NOTHING,
@@ -93,10 +96,11 @@ impl RotlabApp {
         json.pop();
         let _ = write!(
             json,
-            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"lecture\":{},\"embed\":{},\"views\":[{}]}}",
+            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"msaa\":{},\"lecture\":{},\"embed\":{},\"views\":[{}]}}",
             f64::from(self.camera.yaw.to_degrees()),
             f64::from(self.camera.pitch.to_degrees()),
             f64::from(self.camera.distance),
+            self.msaa_samples,
             self.state.lecture,
             self.state
                 .embed

@@ -14,7 +14,9 @@ fn harness(desc: SceneDesc, size: [f32; 2], pixels_per_point: f32) -> Harness<'s
         default_wgpu_setup(),
         eframe::egui_wgpu::RendererOptions::PREDICTABLE,
     );
-    scene::init(&render_state);
+    // 4× MSAA as on a GPU (lavapipe would get none by default): the snapshots show the look
+    // students see.
+    assert_eq!(scene::init_with(&render_state, scene::Msaa::Samples(4)), 4);
     let mut camera = OrbitCamera::default();
     let mut harness = Harness::builder()
         .with_size(size)
@@ -134,4 +136,24 @@ fn scene_proper_zxz_near_lock() {
     let mut desc = SceneDesc::new(rotation, convention);
     desc.euler_angles = radians;
     render("scene_proper_zxz_near_lock", desc);
+}
+
+#[test]
+fn automatic_msaa_is_off_on_a_software_rasteriser_only() {
+    let render_state = create_render_state(
+        default_wgpu_setup(),
+        eframe::egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    let info = render_state.adapter.get_info();
+    let expected = if scene::is_software(&info.name, info.device_type) {
+        1
+    } else {
+        4
+    };
+    assert_eq!(scene::init(&render_state), expected, "{info:?}");
+    // A second call keeps the renderer (and its sample count).
+    assert_eq!(
+        scene::init_with(&render_state, scene::Msaa::Samples(4)),
+        expected
+    );
 }

@@ -8,20 +8,24 @@ use eframe::egui_wgpu::{self, wgpu};
 
 use super::OrbitCamera;
 use super::content::SceneGeometry;
-use super::gpu::{FrameInput, SceneRenderer};
+use super::gpu::{FrameInput, Msaa, SceneRenderer};
 
-/// Creates the renderer once and stores it in `egui_wgpu`'s callback resources.
-pub fn init(render_state: &egui_wgpu::RenderState) {
+/// Creates the renderer once and stores it in `egui_wgpu`'s callback resources; returns its
+/// samples per pixel.
+pub fn init(render_state: &egui_wgpu::RenderState, msaa: Msaa) -> u32 {
     let mut renderer = render_state.renderer.write();
-    if renderer.callback_resources.contains::<SceneRenderer>() {
-        return;
+    if let Some(scene) = renderer.callback_resources.get::<SceneRenderer>() {
+        return scene.sample_count();
     }
     let scene = SceneRenderer::new(
         &render_state.device,
         &render_state.adapter,
         render_state.target_format,
+        msaa,
     );
+    let samples = scene.sample_count();
     renderer.callback_resources.insert(scene);
+    samples
 }
 
 /// Logs a missing renderer once instead of every frame.

@@ -22,8 +22,29 @@ use super::obj::linear_from_srgb;
 const SCENE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Depth format of the offscreen scene (guaranteed to support 4× MSAA everywhere, WebGL2 too).
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
-/// Requested MSAA sample count (falls back to 1 if the adapter cannot do it).
+/// MSAA sample count on a GPU (falls back to 1 if the adapter cannot do it).
 const MSAA_SAMPLES: u32 = 4;
+
+/// How many samples per pixel the scene is rendered with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Msaa {
+    /// 4× on a GPU; 1 on a software rasteriser (`SwiftShader`, llvmpipe, lavapipe), where 4× MSAA
+    /// halves the frame rate and doubles the time to the first frame.
+    Auto,
+    /// Exactly this many samples (if the adapter supports it; else 1).
+    Samples(u32),
+}
+
+/// A CPU adapter: reported as one, or named like a known software rasteriser (a browser's WebGPU
+/// does not always say).
+#[must_use]
+pub fn is_software(name: &str, device_type: wgpu::DeviceType) -> bool {
+    let name = name.to_lowercase();
+    device_type == wgpu::DeviceType::Cpu
+        || ["swiftshader", "llvmpipe", "lavapipe", "softpipe"]
+            .iter()
+            .any(|s| name.contains(s))
+}
 
 /// Per-frame uniforms; layout matches `Uniforms` in `scene.wgsl`.
 #[repr(C)]
@@ -165,6 +186,27 @@ fn supports_msaa(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, samples: 
         .sample_count_supported(samples)
 }
 
+/// The sample count for `msaa` on `adapter`: what it asks for, if the formats support it.
+fn choose_samples(adapter: &wgpu::Adapter, msaa: Msaa) -> u32 {
+    let info = adapter.get_info();
+    let wanted = match msaa {
+        Msaa::Auto if is_software(&info.name, info.device_type) => 1,
+        Msaa::Auto => MSAA_SAMPLES,
+        Msaa::Samples(n) => n.max(1),
+    };
+    if wanted == 1
+        || (supports_msaa(adapter, SCENE_FORMAT, wanted)
+            && supports_msaa(adapter, DEPTH_FORMAT, wanted))
+    {
+        wanted
+    } else {
+        log::warn!(
+            "scene: no {wanted}x MSAA for {SCENE_FORMAT:?}/{DEPTH_FORMAT:?}; rendering without"
+        );
+        1
+    }
+}
+
 struct ScenePipelineDesc<'a> {
     label: &'a str,
     blend: Option<wgpu::BlendState>,
@@ -180,17 +222,9 @@ impl SceneRenderer {
         device: &wgpu::Device,
         adapter: &wgpu::Adapter,
         target_format: wgpu::TextureFormat,
+        msaa: Msaa,
     ) -> Self {
-        let sample_count = if supports_msaa(adapter, SCENE_FORMAT, MSAA_SAMPLES)
-            && supports_msaa(adapter, DEPTH_FORMAT, MSAA_SAMPLES)
-        {
-            MSAA_SAMPLES
-        } else {
-            log::warn!(
-                "scene: no {MSAA_SAMPLES}x MSAA for {SCENE_FORMAT:?}/{DEPTH_FORMAT:?}; rendering without"
-            );
-            1
-        };
+        let sample_count = choose_samples(adapter, msaa);
 
         let scene_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("rotlab scene"),
@@ -281,6 +315,12 @@ impl SceneRenderer {
             sampler,
             views: HashMap::new(),
         }
+    }
+
+    /// Samples per pixel of the scene (1 = no MSAA).
+    #[must_use]
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
     }
 
     fn create_targets(&self, device: &wgpu::Device, size: [u32; 2]) -> Targets {
@@ -590,4 +630,25 @@ fn create_uniform_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             count: None,
         }],
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn software_rasterisers_are_recognised_by_type_or_name() {
+        use wgpu::DeviceType::{Cpu, DiscreteGpu, IntegratedGpu, Other};
+        assert!(is_software("", Cpu));
+        assert!(is_software("SwiftShader Device (Subzero)", Other));
+        assert!(is_software(
+            "llvmpipe (LLVM 19.1.7, 256 bits)",
+            IntegratedGpu
+        ));
+        assert!(!is_software("NVIDIA GeForce RTX 3060", DiscreteGpu));
+        assert!(
+            !is_software("", Other),
+            "an unnamed browser adapter gets MSAA"
+        );
+    }
 }

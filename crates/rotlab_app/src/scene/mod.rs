@@ -6,7 +6,7 @@
 //! - [`show`] allocates the available rect, handles orbit input on it and adds the paint callback.
 //!
 //! World frame: right-handed, z up; the camera orbits the origin. The scene is rendered offscreen
-//! with 4× MSAA and depth, then copied into egui's pass (see `gpu.rs`); text labels are painted
+//! with 4× MSAA (none on a software rasteriser, see [`Msaa::Auto`]) and depth, then copied into egui's pass (see `gpu.rs`); text labels are painted
 //! by egui on top, projected with the same camera matrices.
 //!
 //! Layout: `content` (what is drawn, pure), `mesh` (shapes), `obj` (model reader), `camera`
@@ -99,9 +99,19 @@ impl Default for OrbitCamera {
     }
 }
 
-/// Creates the GPU resources once (a second call does nothing).
-pub fn init(render_state: &egui_wgpu::RenderState) {
-    bridge::init(render_state);
+pub use gpu::{Msaa, is_software};
+
+/// Creates the GPU resources once (a second call does nothing) with [`Msaa::Auto`]; returns the
+/// scene's samples per pixel.
+#[must_use = "the sample count is reported in rotlab.state()"]
+pub fn init(render_state: &egui_wgpu::RenderState) -> u32 {
+    bridge::init(render_state, Msaa::Auto)
+}
+
+/// [`init`] with an explicit sample count.
+#[must_use = "the sample count is reported in rotlab.state()"]
+pub fn init_with(render_state: &egui_wgpu::RenderState, msaa: Msaa) -> u32 {
+    bridge::init(render_state, msaa)
 }
 
 /// Radians of orbit per point of drag.

@@ -117,9 +117,19 @@ async function dragAndIdle(browser) {
     console.log(`drag_frames=${drag.length}`);
     console.log(`frame_ms_p50=${quantile(drag, 0.5).toFixed(2)}`);
     console.log(`frame_ms_p95=${quantile(drag, 0.95).toFixed(2)}`);
-    // Let the release settle (egui may draw a frame or two after the last input), then count.
+    // Let the release settle, then count. After the last input egui finishes its short hover
+    // animations; on a software rasteriser each frame takes ~0.3 s and egui clamps the frame
+    // step, so that can take a second or more. Idle starts once no frame came for 1 s.
     await page.mouse.move(5, 5);
-    await page.waitForTimeout(1000);
+    const settleStart = Date.now();
+    let settled = await frames();
+    let quietSince = Date.now();
+    while (Date.now() - quietSince < 1000 && Date.now() - settleStart < 15_000) {
+      await page.waitForTimeout(100);
+      const now = await frames();
+      if (now !== settled) { settled = now; quietSince = Date.now(); }
+    }
+    console.log(`settle_ms=${Date.now() - settleStart}`);
     const idleStart = await frames();
     await page.waitForTimeout(IDLE_MS);
     console.log(`idle_frames=${(await frames()) - idleStart}`);

@@ -209,7 +209,10 @@ fn table(m: &Measured) -> Table {
         "≤ 4",
     );
     table.row(
-        "frames drawn in 5 s idle",
+        &format!(
+            "frames drawn in 5 s idle (after {} ms for the last animation to end)",
+            m.browser("settle_ms")
+        ),
         &m.browser("idle_frames"),
         "",
         "0",

@@ -173,7 +173,8 @@ test('offline: after one visit the service worker serves the page with the serve
 test('Save PNG (the S key) offers a download of the scene', async () => {
   const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,10' });
   await page.mouse.click(900, 400);
-  const download = page.waitForEvent('download', { timeout: 10000 });
+  await settle(page); // the click's frame first: on a loaded software renderer frames take ~0.3 s
+  const download = page.waitForEvent('download', { timeout: 30000 });
   await page.keyboard.press('s');
   const file = await download;
   assert.equal(file.suggestedFilename(), 'rotlab-scene.png');

@@ -1,6 +1,8 @@
 //! The eframe application: owns the state, lays out the panel and the scene, applies edits.
 
 use std::fmt::Write as _;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use crate::chrome::{self, Command};
 use crate::labs::Labs;
@@ -13,6 +15,15 @@ pub const FRAME_HISTORY: usize = 2000;
 
 /// Below this window width the panel goes under the scene instead of beside it.
 const NARROW_WIDTH: f32 = 700.0;
+
+/// How long frames keep coming for a requested screenshot that has not arrived (seconds).
+const SCREENSHOT_WAIT_S: f64 = 10.0;
+
+/// A "Save PNG" on its way: set `done` when eframe hands over the image.
+struct PendingScreenshot {
+    done: Arc<AtomicBool>,
+    until: f64,
+}
 
 /// The rotlab application.
 pub struct RotlabApp {
@@ -38,8 +49,10 @@ pub struct RotlabApp {
     pub dark: bool,
     /// Where the scene was drawn last frame (for "Save PNG").
     scene_rect: egui::Rect,
-    /// Frames still to draw so a requested screenshot gets taken (eframe takes it a frame later).
-    screenshot_frames: u8,
+    /// A requested screenshot that has not reached its callback yet: until then frames keep
+    /// coming (eframe captures a frame later, and on WebGL2 the read-back completes only in a
+    /// later frame's submit), for at most [`SCREENSHOT_WAIT_S`] after the request.
+    screenshot: Option<PendingScreenshot>,
     ctx: egui::Context,
 }
 
@@ -68,7 +81,7 @@ impl RotlabApp {
             show_help: false,
             dark: true,
             scene_rect: egui::Rect::NOTHING,
-            screenshot_frames: 0,
+            screenshot: None,
             ctx: cc.egui_ctx.clone(),
         };
         if let Some(f) = fragment.filter(|f| !f.trim_start_matches('#').is_empty())
@@ -126,8 +139,13 @@ impl RotlabApp {
             Command::ToggleFullscreen => toggle_fullscreen(&self.ctx),
             Command::SavePng => {
                 let (rect, ppp) = (self.scene_rect, self.ctx.pixels_per_point());
-                self.screenshot_frames = 3;
+                let done = Arc::new(AtomicBool::new(false));
+                self.screenshot = Some(PendingScreenshot {
+                    done: Arc::clone(&done),
+                    until: self.ctx.input(|i| i.time) + SCREENSHOT_WAIT_S,
+                });
                 self.ctx.request_screenshot(move |image| {
+                    done.store(true, Ordering::Relaxed);
                     crate::export::save_png(
                         &crate::export::crop(&image, rect, ppp),
                         "rotlab-scene.png",
@@ -245,9 +263,14 @@ impl eframe::App for RotlabApp {
             self.message = None;
             ui.ctx().request_repaint();
         }
-        if self.screenshot_frames > 0 {
-            self.screenshot_frames -= 1;
-            ui.ctx().request_repaint();
+        if let Some(pending) = &self.screenshot {
+            let now = ui.input(|i| i.time);
+            if pending.done.load(Ordering::Relaxed) || now > pending.until {
+                self.screenshot = None;
+            } else {
+                ui.ctx()
+                    .request_repaint_after(std::time::Duration::from_millis(50));
+            }
         }
         if self.labs.animating() {
             ui.ctx().request_repaint();

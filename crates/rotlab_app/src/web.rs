@@ -92,6 +92,8 @@ impl WebHandle {
 
     /// A `hashchange`: applies the fragment and shows any error in the panel.
     pub fn hash_changed(&self, fragment: &str) {
+        // The address bar now says something else: the next frame writes the state's fragment.
+        SYNCED_FRAGMENT.with_borrow_mut(String::clear);
         if let Some(mut app) = self.runner.app_mut::<RotlabApp>() {
             app.message = app
                 .set_fragment(fragment)
@@ -163,13 +165,25 @@ pub fn page_url_with_fragment(fragment: &str) -> String {
     format!("{base}#{fragment}")
 }
 
+std::thread_local! {
+    /// The fragment [`sync_fragment`] last made the address bar show (empty: unknown).
+    static SYNCED_FRAGMENT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
 /// Keeps the address bar's fragment equal to the state's, without a new history entry or a
 /// `hashchange`, and tells JS listeners when it changed.
+///
+/// Called every frame: a fragment already written (and not changed since by a `hashchange`) is
+/// not compared with the address bar again, which would cost a call into the browser per frame.
 pub fn sync_fragment(fragment: &str) {
+    if SYNCED_FRAGMENT.with_borrow(|synced| synced == fragment) {
+        return;
+    }
     let Some(window) = web_sys::window() else {
         return;
     };
     let wanted = format!("#{fragment}");
+    SYNCED_FRAGMENT.with_borrow_mut(|synced| fragment.clone_into(synced));
     if window.location().hash().ok().as_deref() == Some(wanted.as_str()) {
         return;
     }

@@ -11,7 +11,9 @@ use rotlab_core::{EulerConvention, Rotation};
 fn app_with(fragment: Option<&str>) -> Harness<'static, RotlabApp> {
     let fragment = fragment.map(str::to_owned);
     let mut harness = Harness::builder()
-        .with_size([1280.0, 720.0])
+        // Tall enough for every view at once: the panel lays out only the sections on screen
+        // (`hidden_sections_are_laid_out_once_scrolled_into_view` scrolls a real-size window).
+        .with_size([1280.0, 2400.0])
         // The top bar's lab menu has no accessible name yet (not the panel's);
         // `every_panel_widget_is_named` checks the panel itself.
         .with_accessibility_check(false)
@@ -554,4 +556,44 @@ fn panel_embed_shows_one_view() {
     let harness = app_with(Some("euler=xyz,30,0,0&embed=euler"));
     assert!(harness.query_by_role_and_label(Role::Slider, "α").is_some());
     assert!(harness.query_by_label("m11").is_none());
+}
+
+#[test]
+fn hidden_sections_are_laid_out_once_scrolled_into_view() {
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .with_accessibility_check(false)
+        .wgpu()
+        .build_eframe(|cc| RotlabApp::new(cc, Some("axis=0,0,1&angle=90")));
+    harness.run();
+    // Below the fold the axis-and-angle view is only reserved space; the Euler sliders are there.
+    assert!(harness.query_by_label("axis x").is_none());
+    assert!(harness.query_by_role_and_label(Role::Slider, "α").is_some());
+
+    // Scroll the panel down until the sliders are gone: now the view is laid out and editable.
+    harness.hover_at(egui::pos2(150.0, 400.0));
+    for _ in 0..40 {
+        if harness.query_by_role_and_label(Role::Slider, "α").is_none() {
+            break;
+        }
+        harness.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, -60.0),
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Unknown,
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.run_steps(5);
+    }
+    assert!(harness.query_by_role_and_label(Role::Slider, "α").is_none());
+    assert!(harness.query_by_label("axis z").is_some());
+    close(field(&harness, "axis z"), 1.0, 1e-15, "axis z");
+    harness.get_by_label("angle").set_value_accesskit(30.0);
+    harness.run();
+    close(
+        harness.state().state.world_from_body.wxyz()[3],
+        (15f64).to_radians().sin(),
+        1e-15,
+        "z",
+    );
 }

@@ -486,7 +486,9 @@ impl SceneRenderer {
             None => (&targets.resolved_view, None, wgpu::StoreOp::Store),
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("rotlab scene"),
+            // No label: this descriptor is built every frame, and on WebGPU a label is one more
+            // string handed to the browser.
+            label: None,
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                 view: color_view,
                 depth_slice: None,

@@ -177,9 +177,45 @@ pub fn panel(
     {
         let response = egui::CollapsingHeader::new(section.title())
             .default_open(true)
-            .show(ui, |ui| section.show(ui, rotation, snapshot, panel));
+            .show(ui, |ui| {
+                show_unless_hidden(ui, section, |ui| {
+                    section.show(ui, rotation, snapshot, panel)
+                })
+            });
         edit = edit.or(response.body_returned.flatten());
     }
+    edit
+}
+
+/// Shows a section's body, or, when it lies wholly outside the visible part of the scroll area
+/// and no widget has keyboard focus, only reserves the height it had when last shown.
+///
+/// Laying out the views nobody can see is most of a frame's panel time (an orbit drag redraws
+/// the panel every frame); a reserved height keeps the scroll bar and everything below in
+/// place. The height is re-measured whenever the section is shown, i.e. as soon as it is
+/// scrolled into view. With a focused widget everything is shown, so Tab can move focus into
+/// any section (egui drops the focus of a widget it does not see).
+fn show_unless_hidden(
+    ui: &mut egui::Ui,
+    section: Section,
+    body: impl FnOnce(&mut egui::Ui) -> Option<Edit>,
+) -> Option<Edit> {
+    let id = ui.scope_id().with(("section height", section.title()));
+    let width = ui.available_width();
+    let known: Option<(f32, f32)> = ui.data(|d| d.get_temp(id));
+    let top = ui.cursor().top();
+    let visible = ui.clip_rect();
+    if let Some((height, for_width)) = known
+        && for_width == width
+        && ui.memory(|m| m.focused().is_none())
+        && (top > visible.bottom() || top + height < visible.top())
+    {
+        ui.allocate_space(egui::vec2(width, height));
+        return None;
+    }
+    let edit = body(ui);
+    let height = ui.min_rect().bottom() - top;
+    ui.data_mut(|d| d.insert_temp(id, (height, width)));
     edit
 }
 

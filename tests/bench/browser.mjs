@@ -11,6 +11,7 @@ const LOADS = Number(process.env.BENCH_LOADS || 10);
 const BACKEND = process.env.BENCH_BACKEND || '';
 const VIEWPORT = { width: 1280, height: 720 };
 const DRAG_FRAMES = 300;
+const TRACED_FRAMES = 150;
 const IDLE_MS = 5000;
 
 // Runs before the page's scripts: notes `performance.now()` (ms since navigation start) the moment
@@ -117,6 +118,35 @@ async function dragAndIdle(browser) {
     console.log(`drag_frames=${drag.length}`);
     console.log(`frame_ms_p50=${quantile(drag, 0.5).toFixed(2)}`);
     console.log(`frame_ms_p95=${quantile(drag, 0.95).toFixed(2)}`);
+    // The same drag again for TRACED_FRAMES frames under a Chrome trace: the main thread's own
+    // CPU time in each animation-frame task (the trace's thread time), beside its wall time. On a
+    // software renderer the emulated GPU competes for the same two cores, so the wall time above
+    // is the CPU time plus the time the page waited for a core.
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    const cdp = await context.newCDPSession(page);
+    const tasks = [];
+    cdp.on('Tracing.dataCollected', (e) => {
+      for (const event of e.value) if (event.name === 'FireAnimationFrame' && event.ph === 'X') tasks.push(event);
+    });
+    const traced = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+    await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline'] }, transferMode: 'ReportEvents' });
+    const tracedBefore = await frames();
+    while ((await frames()) - tracedBefore < TRACED_FRAMES && Date.now() < deadline + 120_000) {
+      for (let i = 0; i < 20; i++, step++) {
+        const a = step * 0.05;
+        await page.mouse.move(x0 + 120 * Math.sin(a), y0 + 60 * Math.sin(2 * a));
+      }
+    }
+    await cdp.send('Tracing.end');
+    await traced;
+    await page.mouse.up();
+    const cpu = tasks.filter((t) => t.tdur !== undefined).map((t) => t.tdur / 1000).sort((a, b) => a - b);
+    const wall = tasks.map((t) => t.dur / 1000).sort((a, b) => a - b);
+    console.log(`traced_frames=${cpu.length}`);
+    console.log(`frame_cpu_ms_p50=${quantile(cpu, 0.5).toFixed(2)}`);
+    console.log(`frame_cpu_ms_p95=${quantile(cpu, 0.95).toFixed(2)}`);
+    console.log(`frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
     // Let the release settle, then count. After the last input egui finishes its short hover
     // animations; on a software rasteriser each frame takes ~0.3 s and egui clamps the frame
     // step, so that can take a second or more. Idle starts once no frame came for 1 s.

@@ -210,6 +210,21 @@ fn table(m: &Measured) -> Table {
     );
     table.row(
         &format!(
+            "  of which the main thread's own CPU (Chrome trace, {} more frames): p50 / p95; \
+             rAF task wall p50",
+            m.browser("traced_frames")
+        ),
+        &format!(
+            "{} / {}; {}",
+            m.browser("frame_cpu_ms_p50"),
+            m.browser("frame_cpu_ms_p95"),
+            m.browser("frame_wall_ms_p50")
+        ),
+        "",
+        "",
+    );
+    table.row(
+        &format!(
             "frames drawn in 5 s idle (after {} ms for the last animation to end)",
             m.browser("settle_ms")
         ),

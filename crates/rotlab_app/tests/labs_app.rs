@@ -4,44 +4,14 @@
 //! Update the PNGs with `UPDATE_SNAPSHOTS=1 cargo test -p rotlab_app --test labs_app`.
 
 use egui::accesskit::Role;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use rotlab_app::RotlabApp;
 use rotlab_app::state::{Edit, LabKind};
 use rotlab_core::align::{VectorPair, align_vectors};
 use rotlab_core::interp::slerp;
 use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
-fn app(fragment: &str) -> Harness<'static, RotlabApp> {
-    let fragment = fragment.to_owned();
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .wgpu()
-        .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
-    settle(&mut harness);
-    harness
-}
-
-/// A few frames. Not `run()`: the main panel may keep re-emitting its rotation for a while
-/// (app.rs), and the labs need no settling beyond layout.
-fn settle(harness: &mut Harness<'_, RotlabApp>) {
-    harness.run_steps(6);
-}
-
-/// The number at the end of the label starting with `prefix` (`"name = 1.2e-16"`).
-fn number(harness: &Harness<'_, RotlabApp>, prefix: &str) -> f64 {
-    let node = harness.get_by(move |n| {
-        n.role() == Role::Label && n.value().is_some_and(|v| v.starts_with(prefix))
-    });
-    let text = node.value().unwrap_or_default();
-    let tail = text
-        .rsplit(['=', ' '])
-        .find(|s| !s.is_empty())
-        .unwrap_or("");
-    tail.trim_end_matches('°')
-        .parse()
-        .unwrap_or_else(|e| panic!("'{text}': {e}"))
-}
+mod common;
+use common::{app, label_number as number, settle};
 
 fn degrees(d: [f64; 3]) -> Rotation {
     Rotation::from_euler(EulerConvention::NOTES_XYZ, d.map(f64::to_radians)).expect("finite")

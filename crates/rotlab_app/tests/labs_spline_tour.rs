@@ -10,41 +10,8 @@ use rotlab_app::state::Edit;
 use rotlab_core::interp::Spline;
 use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
-fn app(fragment: &str) -> Harness<'static, RotlabApp> {
-    let fragment = fragment.to_owned();
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .wgpu()
-        .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
-    settle(&mut harness);
-    harness
-}
-
-/// A few frames. Not `run()`: the main panel may keep re-emitting its rotation for a while.
-fn settle(harness: &mut Harness<'_, RotlabApp>) {
-    harness.run_steps(6);
-}
-
-/// The text of the label starting with `prefix`.
-fn text(harness: &Harness<'_, RotlabApp>, prefix: &str) -> String {
-    let node = harness.get_by(move |n| {
-        n.role() == Role::Label && n.value().is_some_and(|v| v.starts_with(prefix))
-    });
-    node.value().unwrap_or_default()
-}
-
-/// The number at the end of the label starting with `prefix` (`"name = 1.2e-16"`, `"… 3.1°/key"`).
-fn number(harness: &Harness<'_, RotlabApp>, prefix: &str) -> f64 {
-    let text = text(harness, prefix);
-    let tail = text
-        .rsplit(['=', ' '])
-        .find(|s| !s.is_empty())
-        .unwrap_or("");
-    tail.trim_end_matches("°/key")
-        .trim_end_matches('°')
-        .parse()
-        .unwrap_or_else(|e| panic!("'{text}': {e}"))
-}
+mod common;
+use common::{app, label_number as number, label_text as text, settle};
 
 fn rotation(harness: &Harness<'_, RotlabApp>) -> Rotation {
     harness.state().state.world_from_body

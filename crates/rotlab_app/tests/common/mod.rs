@@ -1,0 +1,47 @@
+//! Helpers shared by the tests that drive the whole app through AccessKit.
+
+#![allow(dead_code, reason = "each test crate uses the helpers it needs")]
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use rotlab_app::RotlabApp;
+
+/// The whole app in a 1280×720 window (wgpu: lavapipe in CI) with `fragment` applied.
+pub fn app(fragment: &str) -> Harness<'static, RotlabApp> {
+    let fragment = fragment.to_owned();
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .wgpu()
+        .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
+    settle(&mut harness);
+    harness
+}
+
+/// A few frames. Not `run()`: the main panel may keep re-emitting its rotation for a while
+/// (app.rs), and the labs need no settling beyond layout.
+pub fn settle(harness: &mut Harness<'_, RotlabApp>) {
+    harness.run_steps(6);
+}
+
+/// The text of the label starting with `prefix`.
+pub fn label_text(harness: &Harness<'_, RotlabApp>, prefix: &str) -> String {
+    let node = harness.get_by(move |n| {
+        n.role() == Role::Label && n.value().is_some_and(|v| v.starts_with(prefix))
+    });
+    node.value().unwrap_or_default()
+}
+
+/// The number at the end of the label starting with `prefix` (`"name = 1.2e-16"`, `"… 30°"`,
+/// `"… 3.1°/key"`).
+pub fn label_number(harness: &Harness<'_, RotlabApp>, prefix: &str) -> f64 {
+    let text = label_text(harness, prefix);
+    let tail = text
+        .rsplit(['=', ' '])
+        .find(|s| !s.is_empty())
+        .unwrap_or("");
+    tail.trim_end_matches("°/key")
+        .trim_end_matches('°')
+        .parse()
+        .unwrap_or_else(|e| panic!("'{text}': {e}"))
+}

@@ -24,7 +24,8 @@ impl Default for ApplyLab {
 
 /// `(w, x, y, z)` of a quaternion that need not be unit.
 fn q_text(q: DQuat) -> String {
-    format!("({:.5}, {:.5}, {:.5}, {:.5})", q.w, q.x, q.y, q.z)
+    let [w, x, y, z] = [q.w, q.x, q.y, q.z].map(|c| crate::ui::fixed(c, 5));
+    format!("({w}, {x}, {y}, {z})")
 }
 
 impl ApplyLab {

@@ -5,6 +5,7 @@ use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 use rotlab_core::{DMat3, DVec3, EulerConvention, Rotation};
 
 use crate::scene::{self, OrbitCamera, SceneDesc};
+use crate::ui::fixed;
 /// Greek names of the three Euler angles (angle i belongs to letter i).
 const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 
@@ -104,7 +105,7 @@ pub fn matrix_grid(ui: &mut egui::Ui, id_salt: &str, m: DMat3) {
         .show(ui, |ui| {
             for row in 0..3 {
                 for col in 0..3 {
-                    ui.monospace(format!("{:>9.5}", m.col(col)[row]));
+                    ui.monospace(format!("{:>9}", fixed(m.col(col)[row], 5)));
                 }
                 ui.end_row();
             }
@@ -114,14 +115,15 @@ pub fn matrix_grid(ui: &mut egui::Ui, id_salt: &str, m: DMat3) {
 /// `(w, x, y, z)` with `digits` decimals.
 #[must_use]
 pub fn quat_text(r: &Rotation, digits: usize) -> String {
-    let [w, x, y, z] = r.wxyz();
-    format!("({w:.digits$}, {x:.digits$}, {y:.digits$}, {z:.digits$})")
+    let [w, x, y, z] = r.wxyz().map(|c| fixed(c, digits));
+    format!("({w}, {x}, {y}, {z})")
 }
 
 /// A vector with `digits` decimals.
 #[must_use]
 pub fn vec_text(v: DVec3, digits: usize) -> String {
-    format!("({:.digits$}, {:.digits$}, {:.digits$})", v.x, v.y, v.z)
+    let [x, y, z] = v.to_array().map(|c| fixed(c, digits));
+    format!("({x}, {y}, {z})")
 }
 
 /// The largest componentwise difference of two rotations' quaternions, after matching signs.

@@ -84,7 +84,7 @@ impl PlaneLab {
         egui::Grid::new("m2").num_columns(2).show(ui, |ui| {
             for row in 0..2 {
                 for col in 0..2 {
-                    ui.monospace(format!("{:>9.5}", m.col(col)[row]));
+                    ui.monospace(format!("{:>9}", crate::ui::fixed(m.col(col)[row], 5)));
                 }
                 ui.end_row();
             }

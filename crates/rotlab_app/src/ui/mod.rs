@@ -309,7 +309,8 @@ fn readable_text(ui: &mut egui::Ui) {
 }
 
 /// A number with `decimals` decimals, without a sign on zero (`-0.000000` reads as a bug).
-fn fixed(value: f64, decimals: usize) -> String {
+#[must_use]
+pub fn fixed(value: f64, decimals: usize) -> String {
     let text = format!("{value:.decimals$}");
     if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
         text[1..].to_owned()

@@ -4,8 +4,9 @@
 //! Only wgpu here (through eframe's re-export); egui types stay in the bridge.
 //!
 //! Why offscreen: egui's own render pass has no MSAA on the web and no depth attachment (the app
-//! uses `depth_buffer: 0`, kittest has none), so the 3D scene is drawn into our own MSAA ([`Msaa`]) colour
-//! and depth textures, resolved, and then copied into egui's pass by a tiny blit pipeline.
+//! uses `depth_buffer: 0`, kittest has none), so the 3D scene is drawn into our own MSAA
+//! ([`Msaa`]) colour and depth textures, resolved, and then copied into egui's pass by a tiny blit
+//! pipeline.
 
 use std::collections::HashMap;
 use std::sync::Arc;

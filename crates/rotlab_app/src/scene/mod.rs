@@ -6,8 +6,9 @@
 //! - [`show`] allocates the available rect, handles orbit input on it and adds the paint callback.
 //!
 //! World frame: right-handed, z up; the camera orbits the origin. The scene is rendered offscreen
-//! with 4× MSAA (none on a software rasteriser, see [`Msaa::Auto`]) and depth, then copied into egui's pass (see `gpu.rs`); text labels are painted
-//! by egui on top, projected with the same camera matrices.
+//! with 4× MSAA (none on a software rasteriser, see [`Msaa::Auto`]) and depth, then copied into
+//! egui's pass (see `gpu.rs`); text labels are painted by egui on top, projected with the same
+//! camera matrices.
 //!
 //! Layout: `content` (what is drawn, pure), `mesh` (shapes), `obj` (model reader), `camera`
 //! (orbit maths), `gpu` (wgpu only), `bridge` (the `egui_wgpu` callback).

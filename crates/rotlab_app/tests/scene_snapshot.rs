@@ -157,3 +157,68 @@ fn automatic_msaa_is_off_on_a_software_rasteriser_only() {
         expected
     );
 }
+
+/// Panel text above a scene, as in the app: editing it must not redraw the 3D picture.
+type PanelAndScene = (String, OrbitCamera, SceneDesc);
+
+#[test]
+fn an_unchanged_scene_reuses_its_picture_and_any_change_redraws_it() {
+    let render_state = create_render_state(
+        default_wgpu_setup(),
+        eframe::egui_wgpu::RendererOptions::PREDICTABLE,
+    );
+    assert_eq!(scene::init_with(&render_state, scene::Msaa::Samples(1)), 1);
+    let start: PanelAndScene = (
+        "panel text".to_owned(),
+        OrbitCamera::default(),
+        notes_xyz([30.0, -20.0, 50.0]),
+    );
+    let mut harness = Harness::builder()
+        .with_size([400.0, 300.0])
+        .renderer(WgpuTestRenderer::from_render_state(render_state.clone()))
+        .with_context_setup(rotlab_app::fonts::install)
+        .build_ui_state(
+            |ui, (text, camera, desc): &mut PanelAndScene| {
+                ui.label(text.as_str());
+                scene::show(ui, camera, desc);
+            },
+            start.clone(),
+        );
+    // The scene's pixels only (below the text line).
+    let frame = |harness: &mut Harness<'_, PanelAndScene>| {
+        harness.run();
+        let image = harness.render().expect("rendered");
+        let row = 4 * image.width() as usize;
+        let scene = image.as_raw()[40 * row..].to_vec();
+        (scene, scene::passes_drawn(&render_state))
+    };
+
+    let (first, drawn) = frame(&mut harness);
+    assert!(drawn >= 1, "the first frame draws the scene");
+
+    harness.state_mut().0 = "other text".to_owned();
+    let (same, after_text) = frame(&mut harness);
+    assert_eq!(after_text, drawn, "a panel-only change redrew the scene");
+    assert!(
+        same == first,
+        "the reused picture differs from the drawn one"
+    );
+
+    harness.state_mut().2 = notes_xyz([30.0, -20.0, 80.0]);
+    let (turned, after_turn) = frame(&mut harness);
+    assert!(after_turn > after_text, "a new rotation must redraw");
+    assert!(turned != first, "the picture did not follow the rotation");
+
+    harness.state_mut().1.yaw += 0.4;
+    let (orbited, after_orbit) = frame(&mut harness);
+    assert!(after_orbit > after_turn, "a new camera must redraw");
+    assert!(orbited != turned, "the picture did not follow the camera");
+
+    let (text, camera, desc) = start;
+    *harness.state_mut() = (text, camera, desc);
+    let (back, _) = frame(&mut harness);
+    assert!(
+        back == first,
+        "back at the start, the picture is the first one again"
+    );
+}

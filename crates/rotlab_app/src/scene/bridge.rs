@@ -10,6 +10,16 @@ use super::OrbitCamera;
 use super::content::SceneGeometry;
 use super::gpu::{FrameInput, Msaa, SceneRenderer};
 
+/// How many scene pictures were drawn so far (see [`SceneRenderer::passes_drawn`]); 0 before
+/// [`init`].
+pub fn passes_drawn(render_state: &egui_wgpu::RenderState) -> u64 {
+    let renderer = render_state.renderer.read();
+    renderer
+        .callback_resources
+        .get::<SceneRenderer>()
+        .map_or(0, SceneRenderer::passes_drawn)
+}
+
 /// Creates the renderer once and stores it in `egui_wgpu`'s callback resources; returns its
 /// samples per pixel.
 pub fn init(render_state: &egui_wgpu::RenderState, msaa: Msaa) -> u32 {

@@ -49,7 +49,7 @@ pub fn is_software(name: &str, device_type: wgpu::DeviceType) -> bool {
 
 /// Per-frame uniforms; layout matches `Uniforms` in `scene.wgsl`.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 struct Uniforms {
     view_proj: [[f32; 4]; 4],
     eye: [f32; 4],
@@ -162,6 +162,10 @@ struct View {
     uploaded: Option<Arc<SceneGeometry>>,
     /// egui pass number of the last `prepare`, to drop views that are no longer shown.
     last_pass: u64,
+    /// The uniforms the picture in `targets` was drawn with (`None`: not drawn yet, or the
+    /// geometry or targets changed since). A frame that only changes the panel (a hover, a
+    /// typed digit that does not move the body) then reuses the picture instead of redrawing it.
+    drawn: Option<Uniforms>,
 }
 
 /// A view not prepared for this many egui passes is dropped with its textures.
@@ -178,6 +182,8 @@ pub struct SceneRenderer {
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     views: HashMap<u64, View>,
+    /// Scene render passes recorded so far (frames that reused a picture do not count).
+    passes_drawn: u64,
 }
 
 fn supports_msaa(adapter: &wgpu::Adapter, format: wgpu::TextureFormat, samples: u32) -> bool {
@@ -315,6 +321,7 @@ impl SceneRenderer {
             blit_layout,
             sampler,
             views: HashMap::new(),
+            passes_drawn: 0,
         }
     }
 
@@ -322,6 +329,12 @@ impl SceneRenderer {
     #[must_use]
     pub fn sample_count(&self) -> u32 {
         self.sample_count
+    }
+
+    /// How many times a view's picture was drawn (not reused) so far.
+    #[must_use]
+    pub fn passes_drawn(&self) -> u64 {
+        self.passes_drawn
     }
 
     fn create_targets(&self, device: &wgpu::Device, size: [u32; 2]) -> Targets {
@@ -412,6 +425,7 @@ impl SceneRenderer {
             targets: None,
             uploaded: None,
             last_pass: 0,
+            drawn: None,
         }
     }
 
@@ -455,6 +469,7 @@ impl SceneRenderer {
         }
         if let Some(targets) = new_targets {
             view.targets = Some(targets);
+            view.drawn = None;
         }
 
         // Key light from above-right of the viewer, so faces turned to the class are lit.
@@ -466,7 +481,6 @@ impl SceneRenderer {
             eye: frame.eye.extend(1.0).to_array(),
             light_dir: light.extend(0.0).to_array(),
         };
-        queue.write_buffer(&view.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
         if !view
             .uploaded
             .as_ref()
@@ -478,9 +492,16 @@ impl SceneRenderer {
                 .upload(device, queue, &geometry.translucent);
             view.ghost.upload(device, queue, &geometry.ghost);
             view.uploaded = Some(Arc::clone(geometry));
+            view.drawn = None;
         }
-
+        // The same camera and geometry into the same targets: the picture there is this frame's.
+        if view.drawn == Some(uniforms) {
+            return;
+        }
         let Some(targets) = &view.targets else { return };
+        queue.write_buffer(&view.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
+        view.drawn = Some(uniforms);
+        self.passes_drawn += 1;
         let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));
         let (color_view, resolve_target, store) = match &targets.msaa_view {
             Some(msaa) => (msaa, Some(&targets.resolved_view), wgpu::StoreOp::Discard),

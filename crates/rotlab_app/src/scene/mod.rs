@@ -115,6 +115,14 @@ pub fn init_with(render_state: &egui_wgpu::RenderState, msaa: Msaa) -> u32 {
     bridge::init(render_state, msaa)
 }
 
+/// How many times the scene was drawn into its offscreen picture so far. A frame whose camera,
+/// geometry and size are those of the picture already there (a hover or an edit elsewhere in the
+/// panel) reuses it and does not count.
+#[must_use]
+pub fn passes_drawn(render_state: &egui_wgpu::RenderState) -> u64 {
+    bridge::passes_drawn(render_state)
+}
+
 /// Radians of orbit per point of drag.
 const ORBIT_SENSITIVITY: f32 = 0.008;
 /// Zoom factor per point of (smooth) scroll.

@@ -30,35 +30,29 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
     let mut typed = None;
     let mut active = false;
     let cell_width = ((ui.available_width() - 24.0) / 3.0).clamp(70.0, 110.0);
-    egui::Grid::new("matrix_cells")
-        .num_columns(3)
-        .spacing([6.0, 4.0])
-        .show(ui, |ui| {
-            for (i, row) in rows.iter().enumerate() {
-                for (j, value) in row.iter().enumerate() {
-                    let mut v = *value;
-                    ui.spacing_mut().interact_size.x = cell_width;
-                    let (changed, editing) = number_field(
-                        ui,
-                        &mut v,
-                        FieldName::Named {
-                            name: &cell_name(i, j),
-                            prefix: "",
-                        },
-                        6,
-                        0.002,
-                        "",
-                    );
-                    active |= editing;
-                    if changed {
-                        let mut new_rows = rows;
-                        new_rows[i][j] = v;
-                        typed = Some(new_rows);
-                    }
-                }
-                ui.end_row();
+    super::rows(ui, 3, egui::vec2(6.0, 4.0), |ui, i| {
+        for (j, value) in rows[i].iter().enumerate() {
+            let mut v = *value;
+            ui.spacing_mut().interact_size.x = cell_width;
+            let (changed, editing) = number_field(
+                ui,
+                &mut v,
+                FieldName::Named {
+                    name: &cell_name(i, j),
+                    prefix: "",
+                },
+                6,
+                0.002,
+                "",
+            );
+            active |= editing;
+            if changed {
+                let mut new_rows = rows;
+                new_rows[i][j] = v;
+                typed = Some(new_rows);
             }
-        });
+        }
+    });
 
     let mut edit = None;
     if let Some(new_rows) = typed {

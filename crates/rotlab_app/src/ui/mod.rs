@@ -357,6 +357,39 @@ fn number_field(
     )
 }
 
+/// Rows of cells `spacing` apart, laid out as an `egui::Grid` of equal-width cells lays them out,
+/// but in one pass: a new `Grid` spends its first frame invisible, measuring, and makes egui lay
+/// out the whole frame twice (for the page's first frame, that is tens of milliseconds more
+/// before anything appears). `add_row` is called once per row, inside a horizontal layout.
+fn rows(
+    ui: &mut egui::Ui,
+    count: usize,
+    spacing: egui::Vec2,
+    mut add_row: impl FnMut(&mut egui::Ui, usize),
+) {
+    ui.scope(|ui| {
+        ui.spacing_mut().item_spacing = spacing;
+        for i in 0..count {
+            ui.horizontal(|ui| add_row(ui, i));
+        }
+    });
+}
+
+/// A label in a cell at least as wide as egui's interactive widgets (a grid's narrowest column),
+/// so the fields after it line up from row to row.
+fn label_cell(ui: &mut egui::Ui, text: RichText) -> egui::Response {
+    let width = ui.spacing().interact_size.x;
+    ui.allocate_ui_with_layout(
+        egui::vec2(width, ui.spacing().interact_size.y),
+        egui::Layout::left_to_right(egui::Align::Center),
+        |ui| {
+            ui.set_min_width(width);
+            ui.label(text)
+        },
+    )
+    .inner
+}
+
 /// Colours of the body axes x, y, z as the scene draws them, darker on a light background.
 fn axis_colour(ui: &egui::Ui, i: usize) -> Color32 {
     let dark = ui.visuals().dark_mode;
@@ -397,6 +430,44 @@ fn caption(ui: &mut egui::Ui, text: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Egui passes of the page's first frame showing the panel for `fragment` in a tall window
+    /// (every view on screen).
+    fn first_frame_passes(fragment: &str) -> usize {
+        let mut state = AppState::default();
+        state.apply_fragment(fragment).expect("a valid fragment");
+        let snapshot = state.snapshot();
+        let mut panel_state = PanelState::default();
+        let ctx = egui::Context::default();
+        crate::fonts::install(&ctx);
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(400.0, 3000.0),
+            )),
+            ..egui::RawInput::default()
+        };
+        let mut output = ctx.run_ui(input, |ui| {
+            let _ = panel(ui, &state, &snapshot, &mut panel_state);
+        });
+        output.textures_delta.clear(); // nothing paints them here
+        output.platform_output.num_completed_passes
+    }
+
+    #[test]
+    fn the_first_frame_of_every_view_is_laid_out_once() {
+        // A view that needs egui to measure it first (a new `Grid`) makes egui lay out the whole
+        // page twice before the first frame appears.
+        for fragment in [
+            "",
+            "euler=xyz,20,89.5,10",
+            "embed=matrix",
+            "embed=euler",
+            "embed=quaternion",
+        ] {
+            assert_eq!(first_frame_passes(fragment), 1, "#{fragment}");
+        }
+    }
 
     #[test]
     fn fixed_has_no_negative_zero() {

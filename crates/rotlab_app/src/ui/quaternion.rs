@@ -4,7 +4,10 @@
 use egui::RichText;
 use rotlab_core::{DQuat, Rotation};
 
-use super::{FieldName, Held, Notice, PanelState, View, caption, fixed, number_field, triple};
+use super::{
+    FieldName, Held, Notice, PanelState, View, caption, fixed, label_cell, number_field, rows,
+    triple,
+};
 use crate::state::{Edit, Snapshot};
 
 /// The accessible names of the four fields, scalar first.
@@ -27,25 +30,19 @@ pub(super) fn show(
     let shown = panel.quaternion.map_or(snapshot.quaternion, |h| h.values);
     let mut typed = None;
     let mut active = false;
-    egui::Grid::new("quaternion_fields")
-        .num_columns(2)
-        .spacing([8.0, 4.0])
-        .show(ui, |ui| {
-            for (i, name) in FIELD_NAMES.into_iter().enumerate() {
-                let label = ui.label(RichText::new(name).monospace().strong());
-                let mut v = shown[i];
-                ui.spacing_mut().interact_size.x = 130.0;
-                let (changed, editing) =
-                    number_field(ui, &mut v, FieldName::LabelledBy(label.id), 9, 0.002, "");
-                active |= editing;
-                if changed {
-                    let mut q = shown;
-                    q[i] = v;
-                    typed = Some(q);
-                }
-                ui.end_row();
-            }
-        });
+    rows(ui, 4, egui::vec2(8.0, 4.0), |ui, i| {
+        let label = label_cell(ui, RichText::new(FIELD_NAMES[i]).monospace().strong());
+        let mut v = shown[i];
+        ui.spacing_mut().interact_size.x = 130.0;
+        let (changed, editing) =
+            number_field(ui, &mut v, FieldName::LabelledBy(label.id), 9, 0.002, "");
+        active |= editing;
+        if changed {
+            let mut q = shown;
+            q[i] = v;
+            typed = Some(q);
+        }
+    });
 
     let mut edit = None;
     if let Some(q) = typed {

@@ -63,6 +63,38 @@ test('rotlab.on("change") reports every change', async () => {
   assert.deepEqual(errors, []);
 });
 
+test('a burst of changes writes the address bar at most every 0.35 s, and its last state always', async () => {
+  const { page, errors } = await open(browser);
+  const result = await page.evaluate(async () => {
+    let writes = 0;
+    const replace = window.history.replaceState.bind(window.history);
+    window.history.replaceState = (...args) => { writes += 1; return replace(...args); };
+    const frames = window.rotlab.frames();
+    const start = performance.now();
+    for (let i = 1; i <= 25; i++) {
+      window.rotlab.set(`euler=xyz,${i},0,0`);
+      // Wait for the frame that applies it.
+      const before = window.rotlab.frames();
+      while (window.rotlab.frames() === before) await new Promise((r) => requestAnimationFrame(r));
+    }
+    const seconds = (performance.now() - start) / 1000;
+    const drawn = window.rotlab.frames() - frames;
+    // The last state (α = 25°) reaches the address bar without any further input.
+    const [w, x] = window.rotlab.state().quaternion;
+    const last = `#q=${w},${x},`;
+    const deadline = performance.now() + 5000;
+    while (!window.location.hash.startsWith(last) && performance.now() < deadline) {
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    return { writes, seconds, drawn, last, hash: window.location.hash };
+  });
+  assert.ok(result.drawn >= 25, `only ${result.drawn} frames for 25 changes`);
+  assert.ok(result.writes <= Math.floor(result.seconds / 0.35) + 2,
+    `${result.writes} address-bar writes in ${result.seconds.toFixed(2)} s`);
+  assert.ok(result.hash.startsWith(result.last), `the address bar ends at ${result.hash}, not ${result.last}…`);
+  assert.deepEqual(errors, []);
+});
+
 test('embedded: the example slide drives rotlab through postMessage; bad shapes are ignored', async () => {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();

@@ -276,7 +276,7 @@ impl eframe::App for RotlabApp {
             ui.ctx().request_repaint();
         }
         #[cfg(target_arch = "wasm32")]
-        crate::web::sync_fragment(&self.state.fragment());
+        crate::web::sync_fragment(ui.ctx(), &self.state.fragment());
         self.frames += 1;
     }
 

@@ -166,31 +166,64 @@ pub fn page_url_with_fragment(fragment: &str) -> String {
 }
 
 std::thread_local! {
-    /// The fragment [`sync_fragment`] last made the address bar show (empty: unknown).
+    /// The fragment [`sync_fragment`] last handled (empty: unknown).
     static SYNCED_FRAGMENT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    /// The `#fragment` the address bar should show but does not yet, and the egui time (seconds)
+    /// of the last write.
+    static ADDRESS_BAR: std::cell::RefCell<(Option<String>, f64)> =
+        const { std::cell::RefCell::new((None, f64::NEG_INFINITY)) };
 }
+
+/// The least time between two writes of the address bar. Dragging a slider changes the fragment
+/// every frame, and `history.replaceState` is slow (about 3 ms a call in Chromium without a GPU)
+/// and limited by browsers (Safari throws after 100 calls in 30 s, Chromium throttles and logs an
+/// error after 200 in 10 s).
+const ADDRESS_BAR_INTERVAL_S: f64 = 0.35;
 
 /// Keeps the address bar's fragment equal to the state's, without a new history entry or a
 /// `hashchange`, and tells JS listeners when it changed.
 ///
-/// Called every frame: a fragment already written (and not changed since by a `hashchange`) is
+/// Called every frame: a fragment already handled (and not changed since by a `hashchange`) is
 /// not compared with the address bar again, which would cost a call into the browser per frame.
-pub fn sync_fragment(fragment: &str) {
-    if SYNCED_FRAGMENT.with_borrow(|synced| synced == fragment) {
-        return;
+/// JS listeners hear of every change at once; the address bar is written at most every
+/// [`ADDRESS_BAR_INTERVAL_S`], and the last fragment of a burst is always written (a repaint is
+/// asked for when it is due).
+pub fn sync_fragment(ctx: &egui::Context, fragment: &str) {
+    if SYNCED_FRAGMENT.with_borrow(|synced| synced != fragment) {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        let wanted = format!("#{fragment}");
+        SYNCED_FRAGMENT.with_borrow_mut(|synced| fragment.clone_into(synced));
+        let shown = window.location().hash().ok().as_deref() == Some(wanted.as_str());
+        ADDRESS_BAR.with_borrow_mut(|(pending, _)| *pending = (!shown).then_some(wanted));
+        if shown {
+            return;
+        }
+        rotlab_notify_change();
     }
-    let Some(window) = web_sys::window() else {
+    write_address_bar(ctx);
+}
+
+/// Writes the pending fragment into the address bar if the last write was long enough ago, or
+/// asks for a repaint when it will be.
+fn write_address_bar(ctx: &egui::Context) {
+    let now = ctx.input(|i| i.time);
+    let Some(wanted) = ADDRESS_BAR.with_borrow_mut(|(pending, last)| {
+        let wait = *last + ADDRESS_BAR_INTERVAL_S - now;
+        if pending.is_some() && wait > 0.0 {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
+            return None;
+        }
+        let wanted = pending.take()?;
+        *last = now;
+        Some(wanted)
+    }) else {
         return;
     };
-    let wanted = format!("#{fragment}");
-    SYNCED_FRAGMENT.with_borrow_mut(|synced| fragment.clone_into(synced));
-    if window.location().hash().ok().as_deref() == Some(wanted.as_str()) {
-        return;
-    }
-    if let Ok(history) = window.history() {
+    if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
         history
             .replace_state_with_url(&JsValue::NULL, "", Some(&wanted))
             .ok();
     }
-    rotlab_notify_change();
 }

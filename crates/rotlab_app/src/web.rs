@@ -195,12 +195,17 @@ pub fn sync_fragment(ctx: &egui::Context, fragment: &str) {
         };
         let wanted = format!("#{fragment}");
         SYNCED_FRAGMENT.with_borrow_mut(|synced| fragment.clone_into(synced));
-        let shown = window.location().hash().ok().as_deref() == Some(wanted.as_str());
-        ADDRESS_BAR.with_borrow_mut(|(pending, _)| *pending = (!shown).then_some(wanted));
-        if shown {
-            return;
+        let in_address_bar = window.location().hash().ok().as_deref() == Some(wanted.as_str());
+        // What the address bar shows, or will once the pending write is done: listeners hear
+        // of every fragment that differs from it (also of a return to the one it still shows).
+        let news = ADDRESS_BAR.with_borrow_mut(|(pending, _)| {
+            let news = pending.as_ref().map_or(!in_address_bar, |p| *p != wanted);
+            *pending = (!in_address_bar).then_some(wanted);
+            news
+        });
+        if news {
+            rotlab_notify_change();
         }
-        rotlab_notify_change();
     }
     write_address_bar(ctx);
 }

@@ -147,6 +147,25 @@ async function dragAndIdle(browser) {
     console.log(`frame_cpu_ms_p50=${quantile(cpu, 0.5).toFixed(2)}`);
     console.log(`frame_cpu_ms_p95=${quantile(cpu, 0.95).toFixed(2)}`);
     console.log(`frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
+    // The body turned continuously: the α slider of the Euler view dragged to and fro, so the
+    // rotation (and with it every view, the scene's meshes and the fragment) changes every frame.
+    // The slider's place at 1280×720 with the default state; the rotation is checked to move.
+    const [sx, sy] = [89, 295];
+    const startRotation = await page.evaluate(() => window.rotlab.state().quaternion.join());
+    await page.mouse.move(sx, sy);
+    await page.mouse.down();
+    const turnBefore = await frames();
+    while ((await frames()) - turnBefore < DRAG_FRAMES && Date.now() < deadline + 360_000) {
+      for (let i = 0; i < 20; i++, step++) await page.mouse.move(sx + 50 * Math.sin(step * 0.05), sy);
+    }
+    const turned = await page.evaluate(() => window.rotlab.state().quaternion.join());
+    await page.mouse.up();
+    const turnFrames = (await frames()) - turnBefore;
+    const turnTimes = (await page.evaluate(() => window.rotlab.frameTimesMs()))
+      .slice(-turnFrames).sort((a, b) => a - b);
+    console.log(`turn_frames=${turned === startRotation ? 0 : turnTimes.length}`);
+    console.log(`turn_ms_p50=${quantile(turnTimes, 0.5).toFixed(2)}`);
+    console.log(`turn_ms_p95=${quantile(turnTimes, 0.95).toFixed(2)}`);
     // Let the release settle, then count. After the last input egui finishes its short hover
     // animations; on a software rasteriser each frame takes ~0.3 s and egui clamps the frame
     // step, so that can take a second or more. Idle starts once no frame came for 1 s.

@@ -195,9 +195,38 @@ fn table(m: &Measured) -> Table {
         &range("hello_ready"),
         "≤ 1000",
     );
+    frame_rows(&mut table, m);
     table.row(
         &format!(
-            "frame CPU ms while dragging: p50 / p95 over {} frames",
+            "frames drawn in 5 s idle (after {} ms for the last animation to end)",
+            m.browser("settle_ms")
+        ),
+        &m.browser("idle_frames"),
+        "",
+        "0",
+    );
+    let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
+    for (label, ours, glam, nalgebra) in CORE_ROWS {
+        let baseline = [("glam", glam), ("nalgebra", nalgebra)]
+            .iter()
+            .filter_map(|(lib, name)| name.and_then(&per_op).map(|ns| format!("{lib} {ns:.1}")))
+            .collect::<Vec<_>>()
+            .join(", ");
+        table.row(
+            &format!("core ns/op: {label}"),
+            &per_op(ours).map_or_else(|| "?".to_owned(), |ns| format!("{ns:.1}")),
+            &baseline,
+            "",
+        );
+    }
+    table
+}
+
+/// The rows of per-frame CPU time: orbiting the view, the same under a trace, turning the body.
+fn frame_rows(table: &mut Table, m: &Measured) {
+    table.row(
+        &format!(
+            "frame CPU ms while dragging on the scene (the view orbits): p50 / p95 over {} frames",
             m.browser("drag_frames")
         ),
         &format!(
@@ -225,28 +254,18 @@ fn table(m: &Measured) -> Table {
     );
     table.row(
         &format!(
-            "frames drawn in 5 s idle (after {} ms for the last animation to end)",
-            m.browser("settle_ms")
+            "frame CPU ms while the α slider turns the body (all views and meshes rebuilt): \
+             p50 / p95 over {} frames",
+            m.browser("turn_frames")
         ),
-        &m.browser("idle_frames"),
+        &format!(
+            "{} / {}",
+            m.browser("turn_ms_p50"),
+            m.browser("turn_ms_p95")
+        ),
         "",
-        "0",
+        "",
     );
-    let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
-    for (label, ours, glam, nalgebra) in CORE_ROWS {
-        let baseline = [("glam", glam), ("nalgebra", nalgebra)]
-            .iter()
-            .filter_map(|(lib, name)| name.and_then(&per_op).map(|ns| format!("{lib} {ns:.1}")))
-            .collect::<Vec<_>>()
-            .join(", ");
-        table.row(
-            &format!("core ns/op: {label}"),
-            &per_op(ours).map_or_else(|| "?".to_owned(), |ns| format!("{ns:.1}")),
-            &baseline,
-            "",
-        );
-    }
-    table
 }
 
 fn target_dir() -> PathBuf {

@@ -1,11 +1,16 @@
-//! What the scene shows, as world-space triangle meshes and text labels, derived from a
-//! [`SceneDesc`]. Pure CPU code: no egui, no wgpu. Every rotation comes from `rotlab_core`;
-//! this module only converts its results to f32 and lays out shapes.
+//! What the scene shows, as triangle meshes and text labels, derived from a [`SceneDesc`]. Pure
+//! CPU code: no egui, no wgpu. Every rotation comes from `rotlab_core`; this module only converts
+//! its results to f32 and lays out shapes.
+//!
+//! Each mesh is built in its own frame and placed in the world by a rotation (see [`Part`]): the
+//! body in body coordinates, each gimbal ring in its ring frame. Turning the body then changes
+//! only those rotations and the small world-space overlays (the rotation axis and its arc, the
+//! probe), so the heavy meshes are neither rebuilt nor uploaded again.
 
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
-use glam::Vec3;
-use rotlab_core::{Axis, DMat3, DVec3, GimbalRing, Rotation};
+use glam::{Mat3, Vec3};
+use rotlab_core::{Axis, DVec3, GimbalRing, Rotation};
 
 use super::SceneDesc;
 use super::mesh::Mesh;
@@ -52,15 +57,94 @@ const ARC_RADIUS: f64 = 0.7;
 /// Ghost opacity.
 const GHOST_ALPHA: f32 = 0.22;
 
-/// The meshes of one frame, by render pass.
+/// The render pass a [`Part`] is drawn in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pass {
+    /// Opaque, depth-tested and depth-writing.
+    Opaque,
+    /// Translucent overlays (angle sectors), drawn after the opaque pass without writing depth.
+    Translucent,
+    /// The ghost of the unrotated body: drawn last, as one translucent layer.
+    Ghost,
+}
+
+/// What a [`Part`] is, so that the next build can reuse its mesh.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PartKind {
+    /// The fixed world: ground grid and world axes (built once).
+    World,
+    /// The aircraft and its body axes, in body coordinates (built once).
+    Body,
+    /// The unrotated body's ghost (built once).
+    Ghost,
+    /// A gimbal ring in its ring frame: the mesh depends only on its style.
+    Ring(RingStyle),
+    /// World-space overlays that depend on the rotation itself (rebuilt with it).
+    Overlay,
+}
+
+/// Everything a gimbal ring's mesh (in its own frame) depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RingStyle {
+    /// Nesting position, outer ring first (gives the radius).
+    pub position: usize,
+    /// The spin axis, in the ring's own frame.
+    pub axis: Axis,
+    /// Linear RGBA (the angle's colour, brighter near lock).
+    pub color: [f32; 4],
+    /// Tube radius (thicker near lock).
+    pub tube: f32,
+}
+
+/// One mesh in its own frame, and the rotation that places it in the world.
+#[derive(Clone, Debug)]
+pub struct Part {
+    /// What it is.
+    pub kind: PartKind,
+    /// The pass it is drawn in.
+    pub pass: Pass,
+    /// The triangles, in the part's own frame; shared between builds while it does not change.
+    pub mesh: Arc<Mesh>,
+    /// World from the part's frame: a rotation (so it turns the normals too).
+    pub world_from_local: Mat3,
+}
+
+/// The meshes of one frame, in drawing order within each pass.
 #[derive(Clone, Debug, Default)]
 pub struct SceneGeometry {
-    /// Opaque, depth-tested and depth-writing.
-    pub opaque: Mesh,
-    /// Translucent overlays (angle sectors), drawn after the opaque pass without writing depth.
-    pub translucent: Mesh,
-    /// The ghost of the unrotated body: drawn last, as one translucent layer.
-    pub ghost: Mesh,
+    /// The parts; empty meshes are left out.
+    pub parts: Vec<Part>,
+}
+
+impl SceneGeometry {
+    /// The parts drawn in `pass`.
+    #[cfg(test)]
+    pub fn in_pass(&self, pass: Pass) -> impl Iterator<Item = &Part> {
+        self.parts.iter().filter(move |p| p.pass == pass)
+    }
+
+    /// The triangles of `pass` moved into world coordinates, as one mesh (the GPU applies each
+    /// part's rotation itself).
+    #[cfg(test)]
+    #[must_use]
+    pub fn world_mesh(&self, pass: Pass) -> Mesh {
+        let mut out = Mesh::default();
+        for part in self.in_pass(pass) {
+            out.append_rotated(&part.mesh, part.world_from_local);
+        }
+        out
+    }
+
+    fn push(&mut self, kind: PartKind, pass: Pass, mesh: Arc<Mesh>, world_from_local: Mat3) {
+        if !mesh.is_empty() {
+            self.parts.push(Part {
+                kind,
+                pass,
+                mesh,
+                world_from_local,
+            });
+        }
+    }
 }
 
 /// A text label at a world position.
@@ -104,13 +188,55 @@ pub fn aircraft() -> &'static Model {
     })
 }
 
-/// Appends `model` transformed by the body-to-world matrix, in its colours with `alpha`.
-fn push_model(mesh: &mut Mesh, model: &Model, world_from_body: DMat3, alpha: f32) {
+/// Appends `model` (body coordinates) in its colours with `alpha`.
+fn push_model(mesh: &mut Mesh, model: &Model, alpha: f32) {
     for t in &model.triangles {
-        let corners = t.corners.map(|c| f32v(world_from_body * c));
         let [r, g, b] = t.color;
-        mesh.triangle(corners, [r, g, b, alpha]);
+        mesh.triangle(t.corners.map(f32v), [r, g, b, alpha]);
     }
+}
+
+/// The rotation as the GPU applies it (f32).
+fn mat3(rotation: &Rotation) -> Mat3 {
+    rotation.to_matrix().as_mat3()
+}
+
+/// The fixed world: ground grid and world axes.
+fn world_mesh() -> Arc<Mesh> {
+    static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
+    Arc::clone(MESH.get_or_init(|| {
+        let mut mesh = Mesh::default();
+        push_grid(&mut mesh);
+        for (axis, hex) in Axis::ALL.into_iter().zip(WORLD_AXIS_HEX) {
+            let tip = WORLD_AXIS_LENGTH * f32v(axis.unit());
+            mesh.arrow(Vec3::ZERO, tip, WORLD_AXIS_RADIUS, rgba(hex, 1.0));
+        }
+        Arc::new(mesh)
+    }))
+}
+
+/// The aircraft and its body axes, in body coordinates.
+fn body_mesh() -> Arc<Mesh> {
+    static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
+    Arc::clone(MESH.get_or_init(|| {
+        let mut mesh = Mesh::default();
+        push_model(&mut mesh, aircraft(), 1.0);
+        for ((axis, hex), length) in Axis::ALL.into_iter().zip(AXIS_HEX).zip(BODY_AXIS_LENGTH) {
+            let tip = f32v(axis.unit() * length);
+            mesh.arrow(Vec3::ZERO, tip, BODY_AXIS_RADIUS, rgba(hex, 1.0));
+        }
+        Arc::new(mesh)
+    }))
+}
+
+/// The translucent ghost of the aircraft.
+fn ghost_mesh() -> Arc<Mesh> {
+    static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
+    Arc::clone(MESH.get_or_init(|| {
+        let mut mesh = Mesh::default();
+        push_model(&mut mesh, aircraft(), GHOST_ALPHA);
+        Arc::new(mesh)
+    }))
 }
 
 fn push_grid(mesh: &mut Mesh) {
@@ -176,12 +302,36 @@ pub fn lost_axis(chain: &[GimbalRing; 3]) -> DVec3 {
         .normalize_or_zero()
 }
 
-/// Three nested rings, outer first, each in its frame and turning about its spin axis: a circle
-/// in the plane perpendicular to the spin axis, with a bead marking the ring's own zero direction
-/// so that its turn is visible. Near lock the outer and inner rings (about to become coplanar)
-/// are highlighted and the lost axis is drawn.
-fn push_gimbal(mesh: &mut Mesh, labels: &mut Vec<Label>, desc: &SceneDesc) {
-    const SAMPLES: usize = 120;
+/// Samples around a gimbal ring.
+const RING_SAMPLES: usize = 120;
+
+/// A ring's mesh in its own frame: a circle in the plane perpendicular to its spin axis, with a
+/// bead marking the ring's own zero direction so that its turn is visible.
+fn ring_mesh(style: &RingStyle) -> Mesh {
+    let radius = RING_RADII[style.position];
+    let (u, v) = plane_of(style.axis);
+    let points: Vec<Vec3> = (0..RING_SAMPLES)
+        .map(|i| {
+            let t = i as f64 / RING_SAMPLES as f64 * std::f64::consts::TAU;
+            f32v(radius * (t.cos() * u + t.sin() * v))
+        })
+        .collect();
+    let mut mesh = Mesh::default();
+    mesh.tube(&points, style.tube, style.color, true);
+    mesh.sphere(f32v(radius * u), 2.6 * style.tube, style.color);
+    mesh
+}
+
+/// Three nested rings, outer first, each placed by its ring frame (see [`ring_mesh`]); a ring
+/// whose style is that of a ring in `previous` reuses its mesh. Near lock the outer and inner
+/// rings (about to become coplanar) are highlighted, and the lost axis is drawn into `overlay`.
+fn push_gimbal(
+    geometry: &mut SceneGeometry,
+    overlay: &mut Mesh,
+    labels: &mut Vec<Label>,
+    desc: &SceneDesc,
+    previous: Option<&SceneGeometry>,
+) {
     let chain = desc.convention.gimbal_chain(desc.euler_angles);
     let closeness = lock_closeness(desc.gimbal_margin) as f32;
     for (k, ring) in chain.iter().enumerate() {
@@ -198,15 +348,17 @@ fn push_gimbal(mesh: &mut Mesh, labels: &mut Vec<Label>, desc: &SceneDesc) {
         } else {
             (base, RING_TUBE)
         };
-        let points: Vec<Vec3> = (0..SAMPLES)
-            .map(|i| {
-                let t = i as f64 / SAMPLES as f64 * std::f64::consts::TAU;
-                f32v(ring.frame.apply(radius * (t.cos() * u + t.sin() * v)))
-            })
-            .collect();
-        mesh.tube(&points, tube, color, true);
-        let bead = ring.frame.apply(radius * u);
-        mesh.sphere(f32v(bead), 2.6 * tube, color);
+        let style = RingStyle {
+            position: k,
+            axis: ring.axis,
+            color,
+            tube,
+        };
+        let kind = PartKind::Ring(style);
+        let mesh = previous
+            .and_then(|g| g.parts.iter().find(|p| p.kind == kind))
+            .map_or_else(|| Arc::new(ring_mesh(&style)), |p| Arc::clone(&p.mesh));
+        geometry.push(kind, Pass::Opaque, mesh, mat3(&ring.frame));
         // The label sits a little along the ring from its bead, so that beads meeting at a lock
         // do not stack their labels.
         let (s, c) = RING_LABEL_PARAMETER.sin_cos();
@@ -226,7 +378,7 @@ fn push_gimbal(mesh: &mut Mesh, labels: &mut Vec<Label>, desc: &SceneDesc) {
         let lost = lost_axis(&chain);
         if lost != DVec3::ZERO {
             push_dashed(
-                mesh,
+                overlay,
                 -2.9 * lost,
                 2.9 * lost,
                 0.012 + 0.022 * closeness,
@@ -391,36 +543,41 @@ fn push_dotted(mesh: &mut Mesh, path: &[Vec3], radius: f32, color: [f32; 4]) {
     }
 }
 
-/// Builds the meshes for `desc`, and the labels painted over them.
+/// Builds the meshes for `desc`, and the labels painted over them. Meshes that do not depend on
+/// the rotation are built once; a gimbal ring reuses the mesh of a ring of the same style in
+/// `previous` (the last build), so turning the body rebuilds only the world-space overlays.
 #[must_use]
-pub fn build(desc: &SceneDesc) -> (SceneGeometry, Vec<Label>) {
+pub fn build(desc: &SceneDesc, previous: Option<&SceneGeometry>) -> (SceneGeometry, Vec<Label>) {
     let mut geometry = SceneGeometry::default();
     let mut labels = Vec::new();
-    let opaque = &mut geometry.opaque;
+    let mut overlay = Mesh::default();
+    let mut translucent = Mesh::default();
 
-    push_grid(opaque);
+    geometry.push(PartKind::World, Pass::Opaque, world_mesh(), Mat3::IDENTITY);
     for ((axis, hex), name) in Axis::ALL
         .into_iter()
         .zip(WORLD_AXIS_HEX)
         .zip(["x", "y", "z"])
     {
-        let tip = WORLD_AXIS_LENGTH * f32v(axis.unit());
-        opaque.arrow(Vec3::ZERO, tip, WORLD_AXIS_RADIUS, rgba(hex, 1.0));
         labels.push(Label {
-            world: tip * 1.07,
+            world: WORLD_AXIS_LENGTH * f32v(axis.unit()) * 1.07,
             text: name.to_owned(),
             color: hex,
         });
     }
 
-    push_model(opaque, aircraft(), desc.world_from_body.to_matrix(), 1.0);
+    geometry.push(
+        PartKind::Body,
+        Pass::Opaque,
+        body_mesh(),
+        mat3(&desc.world_from_body),
+    );
     for ((axis, hex), (length, name)) in Axis::ALL
         .into_iter()
         .zip(AXIS_HEX)
         .zip(BODY_AXIS_LENGTH.into_iter().zip(["x'", "y'", "z'"]))
     {
         let tip = desc.world_from_body.apply(axis.unit() * length);
-        opaque.arrow(Vec3::ZERO, f32v(tip), BODY_AXIS_RADIUS, rgba(hex, 1.0));
         labels.push(Label {
             world: f32v(tip * (1.0 + 0.2 / length)),
             text: name.to_owned(),
@@ -429,21 +586,28 @@ pub fn build(desc: &SceneDesc) -> (SceneGeometry, Vec<Label>) {
     }
 
     if desc.show_gimbal {
-        push_gimbal(opaque, &mut labels, desc);
+        push_gimbal(&mut geometry, &mut overlay, &mut labels, desc, previous);
     }
     if desc.show_axis_angle {
-        push_axis_angle(opaque, &mut geometry.translucent, &mut labels, desc);
+        push_axis_angle(&mut overlay, &mut translucent, &mut labels, desc);
     }
     if let Some(v) = desc.probe {
-        push_probe(&mut geometry.opaque, &mut labels, desc, v);
+        push_probe(&mut overlay, &mut labels, desc, v);
     }
+    geometry.push(
+        PartKind::Overlay,
+        Pass::Opaque,
+        Arc::new(overlay),
+        Mat3::IDENTITY,
+    );
+    geometry.push(
+        PartKind::Overlay,
+        Pass::Translucent,
+        Arc::new(translucent),
+        Mat3::IDENTITY,
+    );
     if desc.show_ghost {
-        push_model(
-            &mut geometry.ghost,
-            aircraft(),
-            DMat3::IDENTITY,
-            GHOST_ALPHA,
-        );
+        geometry.push(PartKind::Ghost, Pass::Ghost, ghost_mesh(), Mat3::IDENTITY);
     }
     (geometry, labels)
 }
@@ -517,16 +681,17 @@ mod tests {
     #[test]
     fn overlays_follow_the_flags() {
         let mut d = desc([20.0, 30.0, 40.0]);
-        let all = build(&d).0;
+        let all = build(&d, None).0;
         d.show_gimbal = false;
         d.show_axis_angle = false;
         d.show_ghost = false;
-        let bare = build(&d).0;
-        assert!(bare.opaque.indices.len() < all.opaque.indices.len());
-        assert!(bare.translucent.is_empty() && bare.ghost.is_empty());
-        assert!(!all.translucent.is_empty() && !all.ghost.is_empty());
+        let bare = build(&d, None).0;
+        let count = |g: &SceneGeometry, pass| g.world_mesh(pass).indices.len();
+        assert!(count(&bare, Pass::Opaque) < count(&all, Pass::Opaque));
+        assert!(count(&bare, Pass::Translucent) == 0 && count(&bare, Pass::Ghost) == 0);
+        assert!(count(&all, Pass::Translucent) > 0 && count(&all, Pass::Ghost) > 0);
         d.probe = Some(DVec3::new(1.0, 1.0, 0.5));
-        let labels = build(&d).1;
+        let labels = build(&d, None).1;
         assert!(labels.iter().any(|l| l.text == "T(v)"));
         let tv = labels
             .iter()
@@ -540,10 +705,125 @@ mod tests {
         assert!(tv.is_some_and(|t| t.distance(expected) < 1e-5));
     }
 
+    /// The mesh of the first part of `kind`.
+    fn mesh_of(g: &SceneGeometry, kind: PartKind) -> Option<&Arc<Mesh>> {
+        g.parts.iter().find(|p| p.kind == kind).map(|p| &p.mesh)
+    }
+
+    fn ring_meshes(g: &SceneGeometry) -> Vec<&Arc<Mesh>> {
+        g.parts
+            .iter()
+            .filter(|p| matches!(p.kind, PartKind::Ring(_)))
+            .map(|p| &p.mesh)
+            .collect()
+    }
+
+    #[test]
+    fn turning_the_body_moves_its_meshes_and_rebuilds_only_the_overlays() {
+        let first_desc = desc([20.0, 30.0, 40.0]);
+        let first = build(&first_desc, None).0;
+        let turned = build(&desc([65.0, -20.0, 170.0]), Some(&first)).0;
+        for kind in [PartKind::World, PartKind::Body, PartKind::Ghost] {
+            let (a, b) = (mesh_of(&first, kind), mesh_of(&turned, kind));
+            assert!(a.zip(b).is_some_and(|(a, b)| Arc::ptr_eq(a, b)), "{kind:?}");
+        }
+        let (rings, turned_rings) = (ring_meshes(&first), ring_meshes(&turned));
+        assert_eq!(turned_rings.len(), 3);
+        assert!(
+            rings
+                .iter()
+                .zip(&turned_rings)
+                .all(|(a, b)| Arc::ptr_eq(a, b))
+        );
+        let overlay = |g: &SceneGeometry| mesh_of(g, PartKind::Overlay).cloned();
+        assert!(
+            overlay(&first)
+                .zip(overlay(&turned))
+                .is_some_and(|(a, b)| !Arc::ptr_eq(&a, &b))
+        );
+        assert!(
+            !mat3(&first_desc.world_from_body).abs_diff_eq(
+                turned
+                    .parts
+                    .iter()
+                    .find(|p| p.kind == PartKind::Body)
+                    .map_or(Mat3::ZERO, |p| p.world_from_local),
+                1e-3
+            )
+        );
+
+        // Near lock the outer and inner rings change style (brighter, thicker): those two are
+        // rebuilt, the middle one is still reused.
+        let near_lock = build(&desc([65.0, 87.0, 170.0]), Some(&turned)).0;
+        let near_rings = ring_meshes(&near_lock);
+        let reused: Vec<bool> = turned_rings
+            .iter()
+            .zip(&near_rings)
+            .map(|(a, b)| Arc::ptr_eq(a, b))
+            .collect();
+        assert_eq!(reused, [false, true, false]);
+    }
+
+    #[test]
+    fn placed_parts_are_where_the_core_puts_the_body_and_the_rings() {
+        for convention in EulerConvention::ALL {
+            let angles = [0.5, -0.9, 2.2];
+            let r = Rotation::from_euler(convention, angles).expect("finite angles");
+            let mut d = SceneDesc::new(r, convention);
+            d.euler_angles = angles;
+            let (geometry, _) = build(&d, None);
+
+            // The body's x' arrow tip is the farthest body vertex along the rotated x axis.
+            let body = geometry
+                .parts
+                .iter()
+                .find(|p| p.kind == PartKind::Body)
+                .expect("a body part");
+            let x_world = f32v(r.apply(DVec3::X));
+            let reach = body
+                .mesh
+                .vertices
+                .iter()
+                .map(|v| (body.world_from_local * Vec3::from(v.position)).dot(x_world))
+                .fold(f32::MIN, f32::max);
+            assert!(
+                (reach - BODY_AXIS_LENGTH[0] as f32).abs() < 1e-4,
+                "{convention}: {reach}"
+            );
+
+            // Every ring vertex lies on its ring: in the plane normal to the core's spin axis, at
+            // the ring's radius (within the tube, or the bead).
+            let chain = convention.gimbal_chain(angles);
+            let rings: Vec<&Part> = geometry
+                .parts
+                .iter()
+                .filter(|p| matches!(p.kind, PartKind::Ring(_)))
+                .collect();
+            assert_eq!(rings.len(), 3);
+            for (k, (part, ring)) in rings.iter().zip(&chain).enumerate() {
+                let axis = f32v(spin_axis_world(ring));
+                let slack = 2.6 * RING_TUBE + 1e-4;
+                for v in &part.mesh.vertices {
+                    let p = part.world_from_local * Vec3::from(v.position);
+                    let height = p.dot(axis);
+                    let radial = (p - height * axis).length();
+                    assert!(
+                        height.abs() <= slack,
+                        "{convention} ring {k}: off its plane"
+                    );
+                    assert!(
+                        (radial - RING_RADII[k] as f32).abs() <= slack,
+                        "{convention} ring {k}: off its radius"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn identity_draws_no_axis_and_no_lost_axis() {
         let d = desc([0.0, 0.0, 0.0]);
-        let labels = build(&d).1;
+        let labels = build(&d, None).1;
         assert!(
             !labels
                 .iter()

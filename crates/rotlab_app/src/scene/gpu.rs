@@ -12,9 +12,9 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use eframe::egui_wgpu::wgpu;
-use glam::{Mat4, Vec3};
+use glam::{Mat3, Mat4, Vec3};
 
-use super::content::{BACKGROUND_SRGB, SceneGeometry};
+use super::content::{BACKGROUND_SRGB, Pass, SceneGeometry};
 use super::mesh::{Mesh, Vertex};
 use super::obj::linear_from_srgb;
 
@@ -56,6 +56,25 @@ struct Uniforms {
     light_dir: [f32; 4],
 }
 
+/// A part's world-from-local rotation as the vertex shader reads it: one per-instance vertex
+/// attribute per column; layout matches locations 3–5 in `scene.wgsl`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct Placement {
+    columns: [[f32; 3]; 3],
+}
+
+impl From<Mat3> for Placement {
+    fn from(m: Mat3) -> Self {
+        Self {
+            columns: m.to_cols_array_2d(),
+        }
+    }
+}
+
+/// Bytes of one [`Placement`] (the instance buffer's stride).
+const PLACEMENT_BYTES: u64 = size_of::<Placement>() as u64;
+
 /// Everything one frame needs from the CPU side: plain data.
 #[derive(Clone, Copy, Debug)]
 pub struct FrameInput<'a> {
@@ -63,7 +82,8 @@ pub struct FrameInput<'a> {
     pub view_proj: Mat4,
     /// Camera position (world).
     pub eye: Vec3,
-    /// Meshes to draw; uploaded only when this is not the `Arc` the view drew last.
+    /// Meshes to draw; a part's mesh is uploaded only when it is not the `Arc` the view's buffers
+    /// already hold (turning the body only moves the parts).
     pub geometry: &'a Arc<SceneGeometry>,
 }
 
@@ -139,6 +159,14 @@ impl MeshBuffers {
     }
 }
 
+/// One part's buffers on the GPU, and what is in them.
+struct GpuPart {
+    buffers: MeshBuffers,
+    /// The mesh in the buffers (kept so the same `Arc` is recognised, never reused).
+    mesh: Arc<Mesh>,
+    pass: Pass,
+}
+
 /// The size-dependent offscreen textures.
 struct Targets {
     size: [u32; 2],
@@ -154,11 +182,12 @@ struct Targets {
 struct View {
     uniform_buffer: wgpu::Buffer,
     uniform_bind_group: wgpu::BindGroup,
-    opaque: MeshBuffers,
-    translucent: MeshBuffers,
-    ghost: MeshBuffers,
+    /// The parts of `uploaded`, in its order.
+    parts: Vec<GpuPart>,
+    /// Their placements, one [`Placement`] per part (an instance buffer).
+    placements: Option<wgpu::Buffer>,
     targets: Option<Targets>,
-    /// The geometry in the buffers (kept so the same `Arc` is recognised, never reused).
+    /// The geometry last uploaded (kept so the same `Arc` is recognised, never reused).
     uploaded: Option<Arc<SceneGeometry>>,
     /// egui pass number of the last `prepare`, to drop views that are no longer shown.
     last_pass: u64,
@@ -166,6 +195,71 @@ struct View {
     /// geometry or targets changed since). A frame that only changes the panel (a hover, a
     /// typed digit that does not move the body) then reuses the picture instead of redrawing it.
     drawn: Option<Uniforms>,
+}
+
+impl View {
+    /// Uploads the meshes of `geometry` that its buffers do not hold yet, and the placements.
+    fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        geometry: &Arc<SceneGeometry>,
+    ) {
+        self.parts.truncate(geometry.parts.len());
+        for (i, part) in geometry.parts.iter().enumerate() {
+            match self.parts.get_mut(i) {
+                Some(gpu) if Arc::ptr_eq(&gpu.mesh, &part.mesh) => gpu.pass = part.pass,
+                Some(gpu) => {
+                    gpu.buffers.upload(device, queue, &part.mesh);
+                    gpu.mesh = Arc::clone(&part.mesh);
+                    gpu.pass = part.pass;
+                }
+                None => {
+                    let mut buffers = MeshBuffers::new("rotlab scene part");
+                    buffers.upload(device, queue, &part.mesh);
+                    self.parts.push(GpuPart {
+                        buffers,
+                        mesh: Arc::clone(&part.mesh),
+                        pass: part.pass,
+                    });
+                }
+            }
+        }
+        let placements: Vec<Placement> = geometry
+            .parts
+            .iter()
+            .map(|p| Placement::from(p.world_from_local))
+            .collect();
+        let bytes: &[u8] = bytemuck::cast_slice(&placements);
+        MeshBuffers::ensure(
+            device,
+            &mut self.placements,
+            "rotlab scene placements",
+            bytes.len() as u64,
+            wgpu::BufferUsages::VERTEX,
+        );
+        if let Some(buffer) = &self.placements
+            && !bytes.is_empty()
+        {
+            queue.write_buffer(buffer, 0, bytes);
+        }
+        self.uploaded = Some(Arc::clone(geometry));
+        self.drawn = None;
+    }
+
+    /// Draws the parts of `pass`, each with its placement.
+    fn draw(&self, render_pass: &mut wgpu::RenderPass<'_>, pass: Pass) {
+        let Some(placements) = &self.placements else {
+            return;
+        };
+        for (i, part) in (0_u64..).zip(&self.parts) {
+            if part.pass == pass {
+                let at = i * PLACEMENT_BYTES;
+                render_pass.set_vertex_buffer(1, placements.slice(at..at + PLACEMENT_BYTES));
+                part.buffers.draw(render_pass);
+            }
+        }
+    }
 }
 
 /// A view not prepared for this many egui passes is dropped with its textures.
@@ -252,11 +346,18 @@ impl SceneRenderer {
                     module: &scene_shader,
                     entry_point: Some("vs_main"),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: size_of::<Vertex>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
-                    })],
+                    buffers: &[
+                        Some(wgpu::VertexBufferLayout {
+                            array_stride: size_of::<Vertex>() as u64,
+                            step_mode: wgpu::VertexStepMode::Vertex,
+                            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
+                        }),
+                        Some(wgpu::VertexBufferLayout {
+                            array_stride: PLACEMENT_BYTES,
+                            step_mode: wgpu::VertexStepMode::Instance,
+                            attributes: &wgpu::vertex_attr_array![3 => Float32x3, 4 => Float32x3, 5 => Float32x3],
+                        }),
+                    ],
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
@@ -419,9 +520,8 @@ impl SceneRenderer {
         View {
             uniform_buffer,
             uniform_bind_group,
-            opaque: MeshBuffers::new("rotlab scene opaque"),
-            translucent: MeshBuffers::new("rotlab scene translucent"),
-            ghost: MeshBuffers::new("rotlab scene ghost"),
+            parts: Vec::new(),
+            placements: None,
             targets: None,
             uploaded: None,
             last_pass: 0,
@@ -486,13 +586,7 @@ impl SceneRenderer {
             .as_ref()
             .is_some_and(|g| Arc::ptr_eq(g, frame.geometry))
         {
-            let geometry = frame.geometry;
-            view.opaque.upload(device, queue, &geometry.opaque);
-            view.translucent
-                .upload(device, queue, &geometry.translucent);
-            view.ghost.upload(device, queue, &geometry.ghost);
-            view.uploaded = Some(Arc::clone(geometry));
-            view.drawn = None;
+            view.upload(device, queue, frame.geometry);
         }
         // The same camera and geometry into the same targets: the picture there is this frame's.
         if view.drawn == Some(uniforms) {
@@ -533,15 +627,17 @@ impl SceneRenderer {
             multiview_mask: None,
         });
         pass.set_bind_group(0, &view.uniform_bind_group, &[]);
-        pass.set_pipeline(&self.opaque_pipeline);
-        view.opaque.draw(&mut pass);
-        // Translucent sectors, then the ghost: depth only, then its front layer blended.
-        pass.set_pipeline(&self.translucent_pipeline);
-        view.translucent.draw(&mut pass);
-        pass.set_pipeline(&self.ghost_depth_pipeline);
-        view.ghost.draw(&mut pass);
-        pass.set_pipeline(&self.translucent_pipeline);
-        view.ghost.draw(&mut pass);
+        // Opaque parts, translucent sectors, then the ghost: depth only, then its front layer
+        // blended.
+        for (pipeline, parts) in [
+            (&self.opaque_pipeline, Pass::Opaque),
+            (&self.translucent_pipeline, Pass::Translucent),
+            (&self.ghost_depth_pipeline, Pass::Ghost),
+            (&self.translucent_pipeline, Pass::Ghost),
+        ] {
+            pass.set_pipeline(pipeline);
+            view.draw(&mut pass, parts);
+        }
     }
 
     /// Copies view `view_id`'s resolved scene into egui's pass (whose viewport egui has set to

@@ -1,18 +1,20 @@
-//! CPU-side triangle meshes in world coordinates (f32, ready for the GPU) and the shapes the scene
-//! is made of: tubes, arrows, cones, spheres, flat grid lines and translucent fans.
+//! CPU-side triangle meshes (f32, ready for the GPU), each in its part's own frame, and the shapes
+//! the scene is made of: tubes, arrows, cones, spheres, flat grid lines and translucent fans.
 //!
 //! Lines are real geometry (tubes of a given world radius), so they stay readable on a projector.
 
 use bytemuck::{Pod, Zeroable};
+#[cfg(test)]
+use glam::Mat3;
 use glam::Vec3;
 
 /// One vertex as the GPU reads it. A zero normal means "unlit" (drawn in its plain colour).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct Vertex {
-    /// World position.
+    /// Position in the mesh's frame.
     pub position: [f32; 3],
-    /// World normal (unit), or zero for unlit geometry.
+    /// Normal (unit) in the mesh's frame, or zero for unlit geometry.
     pub normal: [f32; 3],
     /// Linear RGB and alpha (alpha is used only by translucent passes).
     pub color: [f32; 4],
@@ -47,6 +49,18 @@ impl Mesh {
             normal: normal.to_array(),
             color,
         });
+    }
+
+    /// Appends `other` with its positions and normals turned by `rotation`.
+    #[cfg(test)]
+    pub fn append_rotated(&mut self, other: &Self, rotation: Mat3) {
+        let base = self.next_index();
+        self.vertices.extend(other.vertices.iter().map(|v| Vertex {
+            position: (rotation * Vec3::from(v.position)).to_array(),
+            normal: (rotation * Vec3::from(v.normal)).to_array(),
+            color: v.color,
+        }));
+        self.indices.extend(other.indices.iter().map(|i| base + i));
     }
 
     /// Appends a flat-shaded triangle (normal from the winding; lighting is two-sided).

@@ -178,7 +178,8 @@ pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> eg
 
 /// The meshes and labels of one [`SceneDesc`], kept (per scene widget) while the description
 /// stays the same: orbiting or zooming only changes the camera, so it neither rebuilds the meshes
-/// nor uploads them again (the renderer skips the upload for the same `Arc`).
+/// nor uploads them again (the renderer skips the upload for the same `Arc`). A new description
+/// builds from the last one, reusing every mesh it does not change (see `content::build`).
 #[derive(Clone)]
 struct Built {
     /// The description they were built for, bit for bit (see [`same_desc`]).
@@ -189,12 +190,13 @@ struct Built {
 
 /// The cached build for `desc` in widget `id`'s memory, rebuilt when `desc` changed.
 fn built_for(ctx: &egui::Context, id: egui::Id, desc: &SceneDesc) -> Built {
-    if let Some(built) = ctx.data(|d| d.get_temp::<Built>(id))
+    let previous = ctx.data(|d| d.get_temp::<Built>(id));
+    if let Some(built) = previous.as_ref()
         && same_desc(&built.desc, desc)
     {
-        return built;
+        return built.clone();
     }
-    let (geometry, labels) = content::build(desc);
+    let (geometry, labels) = content::build(desc, previous.as_ref().map(|b| &*b.geometry));
     let built = Built {
         desc: desc.clone(),
         geometry: Arc::new(geometry),
@@ -284,7 +286,13 @@ mod tests {
         no_ghost.show_ghost = false;
         let rebuilt = built_for(&ctx, id, &no_ghost);
         assert!(!Arc::ptr_eq(&first.geometry, &rebuilt.geometry));
-        assert!(rebuilt.geometry.ghost.is_empty());
+        assert!(
+            rebuilt
+                .geometry
+                .in_pass(content::Pass::Ghost)
+                .next()
+                .is_none()
+        );
 
         // −q is the same rotation, but not the same bits: the cache does not guess.
         let mut flipped = no_ghost.clone();

@@ -11,10 +11,15 @@ struct Uniforms {
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
 
+// Position and normal are in the part's own frame; `world_from_local` (per instance, one
+// column per location) is a rotation that places the part in the world.
 struct VertexIn {
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) color: vec4<f32>,
+    @location(3) world_from_local_x: vec3<f32>,
+    @location(4) world_from_local_y: vec3<f32>,
+    @location(5) world_from_local_z: vec3<f32>,
 };
 
 struct VertexOut {
@@ -26,10 +31,13 @@ struct VertexOut {
 
 @vertex
 fn vs_main(v: VertexIn) -> VertexOut {
+    let world_from_local = mat3x3<f32>(v.world_from_local_x, v.world_from_local_y, v.world_from_local_z);
+    let world = world_from_local * v.position;
     var out: VertexOut;
-    out.clip = u.view_proj * vec4<f32>(v.position, 1.0);
-    out.world = v.position;
-    out.normal = v.normal;
+    out.clip = u.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    // A rotation turns normals as it turns positions (and keeps a zero normal zero).
+    out.normal = world_from_local * v.normal;
     out.color = v.color;
     return out;
 }

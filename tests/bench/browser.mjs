@@ -122,50 +122,41 @@ async function dragAndIdle(browser) {
     // CPU time in each animation-frame task (the trace's thread time), beside its wall time. On a
     // software renderer the emulated GPU competes for the same two cores, so the wall time above
     // is the CPU time plus the time the page waited for a core.
+    const cdp = await context.newCDPSession(page);
+    const orbitMove = () => {
+      const a = step * 0.05;
+      step += 1;
+      return [x0 + 120 * Math.sin(a), y0 + 60 * Math.sin(2 * a)];
+    };
     await page.mouse.move(x0, y0);
     await page.mouse.down();
-    const cdp = await context.newCDPSession(page);
-    const tasks = [];
-    cdp.on('Tracing.dataCollected', (e) => {
-      for (const event of e.value) if (event.name === 'FireAnimationFrame' && event.ph === 'X') tasks.push(event);
-    });
-    const traced = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
-    await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline'] }, transferMode: 'ReportEvents' });
-    const tracedBefore = await frames();
-    while ((await frames()) - tracedBefore < TRACED_FRAMES && Date.now() < deadline + 120_000) {
-      for (let i = 0; i < 20; i++, step++) {
-        const a = step * 0.05;
-        await page.mouse.move(x0 + 120 * Math.sin(a), y0 + 60 * Math.sin(2 * a));
-      }
-    }
-    await cdp.send('Tracing.end');
-    await traced;
+    const orbitTrace = await traced(page, cdp, frames, orbitMove, deadline + 120_000);
     await page.mouse.up();
-    const cpu = tasks.filter((t) => t.tdur !== undefined).map((t) => t.tdur / 1000).sort((a, b) => a - b);
-    const wall = tasks.map((t) => t.dur / 1000).sort((a, b) => a - b);
-    console.log(`traced_frames=${cpu.length}`);
-    console.log(`frame_cpu_ms_p50=${quantile(cpu, 0.5).toFixed(2)}`);
-    console.log(`frame_cpu_ms_p95=${quantile(cpu, 0.95).toFixed(2)}`);
-    console.log(`frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
+    printTrace('', orbitTrace);
     // The body turned continuously: the α slider of the Euler view dragged to and fro, so the
-    // rotation (and with it every view, the scene's meshes and the fragment) changes every frame.
-    // The slider's place at 1280×720 with the default state; the rotation is checked to move.
+    // rotation (and with it every view, the scene's overlays and the fragment) changes every
+    // frame. The slider's place at 1280×720 with the default state; the rotation is checked to
+    // move.
     const [sx, sy] = [89, 295];
+    const turnMove = () => [sx + 50 * Math.sin(0.05 * step++), sy];
     const startRotation = await page.evaluate(() => window.rotlab.state().quaternion.join());
     await page.mouse.move(sx, sy);
     await page.mouse.down();
     const turnBefore = await frames();
     while ((await frames()) - turnBefore < DRAG_FRAMES && Date.now() < deadline + 360_000) {
-      for (let i = 0; i < 20; i++, step++) await page.mouse.move(sx + 50 * Math.sin(step * 0.05), sy);
+      for (let i = 0; i < 20; i++) await page.mouse.move(...turnMove());
     }
     const turned = await page.evaluate(() => window.rotlab.state().quaternion.join());
-    await page.mouse.up();
     const turnFrames = (await frames()) - turnBefore;
     const turnTimes = (await page.evaluate(() => window.rotlab.frameTimesMs()))
       .slice(-turnFrames).sort((a, b) => a - b);
     console.log(`turn_frames=${turned === startRotation ? 0 : turnTimes.length}`);
     console.log(`turn_ms_p50=${quantile(turnTimes, 0.5).toFixed(2)}`);
     console.log(`turn_ms_p95=${quantile(turnTimes, 0.95).toFixed(2)}`);
+    // Still holding the slider: the same turn under a trace.
+    const turnTrace = await traced(page, cdp, frames, turnMove, deadline + 480_000);
+    await page.mouse.up();
+    printTrace('turn_', turnTrace);
     // Let the release settle, then count. After the last input egui finishes its short hover
     // animations; on a software rasteriser each frame takes ~0.3 s and egui clamps the frame
     // step, so that can take a second or more. Idle starts once no frame came for 1 s.
@@ -185,6 +176,38 @@ async function dragAndIdle(browser) {
   } finally {
     await context.close();
   }
+}
+
+/// Moves the (pressed) mouse to `move()`'s points under a Chrome trace until TRACED_FRAMES
+/// frames were drawn (or `until`); returns the animation-frame tasks' thread (CPU) and wall times
+/// in ms.
+async function traced(page, cdp, frames, move, until) {
+  const tasks = [];
+  const collect = (e) => {
+    for (const event of e.value) if (event.name === 'FireAnimationFrame' && event.ph === 'X') tasks.push(event);
+  };
+  cdp.on('Tracing.dataCollected', collect);
+  const complete = new Promise((resolve) => cdp.once('Tracing.tracingComplete', resolve));
+  await cdp.send('Tracing.start', { traceConfig: { includedCategories: ['devtools.timeline'] }, transferMode: 'ReportEvents' });
+  const before = await frames();
+  while ((await frames()) - before < TRACED_FRAMES && Date.now() < until) {
+    for (let i = 0; i < 20; i++) await page.mouse.move(...move());
+  }
+  await cdp.send('Tracing.end');
+  await complete;
+  cdp.off('Tracing.dataCollected', collect);
+  return {
+    cpu: tasks.filter((t) => t.tdur !== undefined).map((t) => t.tdur / 1000).sort((a, b) => a - b),
+    wall: tasks.map((t) => t.dur / 1000).sort((a, b) => a - b),
+  };
+}
+
+/// Prints a trace's figures, keys prefixed with `prefix`.
+function printTrace(prefix, { cpu, wall }) {
+  console.log(`${prefix}traced_frames=${cpu.length}`);
+  console.log(`${prefix}frame_cpu_ms_p50=${quantile(cpu, 0.5).toFixed(2)}`);
+  console.log(`${prefix}frame_cpu_ms_p95=${quantile(cpu, 0.95).toFixed(2)}`);
+  console.log(`${prefix}frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
 }
 
 const browser = await launch();

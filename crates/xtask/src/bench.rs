@@ -254,14 +254,29 @@ fn frame_rows(table: &mut Table, m: &Measured) {
     );
     table.row(
         &format!(
-            "frame CPU ms while the α slider turns the body (all views and meshes rebuilt): \
-             p50 / p95 over {} frames",
+            "frame CPU ms while the α slider turns the body (every view and the overlays \
+             rebuilt): p50 / p95 over {} frames",
             m.browser("turn_frames")
         ),
         &format!(
             "{} / {}",
             m.browser("turn_ms_p50"),
             m.browser("turn_ms_p95")
+        ),
+        "",
+        "",
+    );
+    table.row(
+        &format!(
+            "  of which the main thread's own CPU (Chrome trace, {} more frames): p50 / p95; \
+             rAF task wall p50",
+            m.browser("turn_traced_frames")
+        ),
+        &format!(
+            "{} / {}; {}",
+            m.browser("turn_frame_cpu_ms_p50"),
+            m.browser("turn_frame_cpu_ms_p95"),
+            m.browser("turn_frame_wall_ms_p50")
         ),
         "",
         "",

@@ -201,42 +201,43 @@ fn mat3(rotation: &Rotation) -> Mat3 {
     rotation.to_matrix().as_mat3()
 }
 
+/// The mesh `build` makes, made once into `cell` and shared from then on.
+fn built_once(cell: &'static OnceLock<Arc<Mesh>>, build: fn(&mut Mesh)) -> Arc<Mesh> {
+    Arc::clone(cell.get_or_init(|| {
+        let mut mesh = Mesh::default();
+        build(&mut mesh);
+        Arc::new(mesh)
+    }))
+}
+
 /// The fixed world: ground grid and world axes.
 fn world_mesh() -> Arc<Mesh> {
     static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
-    Arc::clone(MESH.get_or_init(|| {
-        let mut mesh = Mesh::default();
-        push_grid(&mut mesh);
+    built_once(&MESH, |mesh| {
+        push_grid(mesh);
         for (axis, hex) in Axis::ALL.into_iter().zip(WORLD_AXIS_HEX) {
             let tip = WORLD_AXIS_LENGTH * f32v(axis.unit());
             mesh.arrow(Vec3::ZERO, tip, WORLD_AXIS_RADIUS, rgba(hex, 1.0));
         }
-        Arc::new(mesh)
-    }))
+    })
 }
 
 /// The aircraft and its body axes, in body coordinates.
 fn body_mesh() -> Arc<Mesh> {
     static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
-    Arc::clone(MESH.get_or_init(|| {
-        let mut mesh = Mesh::default();
-        push_model(&mut mesh, aircraft(), 1.0);
+    built_once(&MESH, |mesh| {
+        push_model(mesh, aircraft(), 1.0);
         for ((axis, hex), length) in Axis::ALL.into_iter().zip(AXIS_HEX).zip(BODY_AXIS_LENGTH) {
             let tip = f32v(axis.unit() * length);
             mesh.arrow(Vec3::ZERO, tip, BODY_AXIS_RADIUS, rgba(hex, 1.0));
         }
-        Arc::new(mesh)
-    }))
+    })
 }
 
 /// The translucent ghost of the aircraft.
 fn ghost_mesh() -> Arc<Mesh> {
     static MESH: OnceLock<Arc<Mesh>> = OnceLock::new();
-    Arc::clone(MESH.get_or_init(|| {
-        let mut mesh = Mesh::default();
-        push_model(&mut mesh, aircraft(), GHOST_ALPHA);
-        Arc::new(mesh)
-    }))
+    built_once(&MESH, |mesh| push_model(mesh, aircraft(), GHOST_ALPHA))
 }
 
 fn push_grid(mesh: &mut Mesh) {

@@ -159,14 +159,6 @@ impl MeshBuffers {
     }
 }
 
-/// One part's buffers on the GPU, and what is in them.
-struct GpuPart {
-    buffers: MeshBuffers,
-    /// The mesh in the buffers (kept so the same `Arc` is recognised, never reused).
-    mesh: Arc<Mesh>,
-    pass: Pass,
-}
-
 /// The size-dependent offscreen textures.
 struct Targets {
     size: [u32; 2],
@@ -182,12 +174,13 @@ struct Targets {
 struct View {
     uniform_buffer: wgpu::Buffer,
     uniform_bind_group: wgpu::BindGroup,
-    /// The parts of `uploaded`, in its order.
-    parts: Vec<GpuPart>,
+    /// The buffers of `uploaded`'s parts, in its order.
+    parts: Vec<MeshBuffers>,
     /// Their placements, one [`Placement`] per part (an instance buffer).
     placements: Option<wgpu::Buffer>,
     targets: Option<Targets>,
-    /// The geometry last uploaded (kept so the same `Arc` is recognised, never reused).
+    /// The geometry in the buffers: each part's pass and mesh (a mesh `Arc` already held is not
+    /// uploaded again).
     uploaded: Option<Arc<SceneGeometry>>,
     /// egui pass number of the last `prepare`, to drop views that are no longer shown.
     last_pass: u64,
@@ -205,24 +198,19 @@ impl View {
         queue: &wgpu::Queue,
         geometry: &Arc<SceneGeometry>,
     ) {
+        let previous = self.uploaded.take();
         self.parts.truncate(geometry.parts.len());
         for (i, part) in geometry.parts.iter().enumerate() {
-            match self.parts.get_mut(i) {
-                Some(gpu) if Arc::ptr_eq(&gpu.mesh, &part.mesh) => gpu.pass = part.pass,
-                Some(gpu) => {
-                    gpu.buffers.upload(device, queue, &part.mesh);
-                    gpu.mesh = Arc::clone(&part.mesh);
-                    gpu.pass = part.pass;
-                }
-                None => {
-                    let mut buffers = MeshBuffers::new("rotlab scene part");
-                    buffers.upload(device, queue, &part.mesh);
-                    self.parts.push(GpuPart {
-                        buffers,
-                        mesh: Arc::clone(&part.mesh),
-                        pass: part.pass,
-                    });
-                }
+            let held = i < self.parts.len()
+                && previous
+                    .as_ref()
+                    .and_then(|g| g.parts.get(i))
+                    .is_some_and(|p| Arc::ptr_eq(&p.mesh, &part.mesh));
+            if i == self.parts.len() {
+                self.parts.push(MeshBuffers::new("rotlab scene part"));
+            }
+            if !held {
+                self.parts[i].upload(device, queue, &part.mesh);
             }
         }
         let placements: Vec<Placement> = geometry
@@ -249,14 +237,14 @@ impl View {
 
     /// Draws the parts of `pass`, each with its placement.
     fn draw(&self, render_pass: &mut wgpu::RenderPass<'_>, pass: Pass) {
-        let Some(placements) = &self.placements else {
+        let (Some(placements), Some(geometry)) = (&self.placements, &self.uploaded) else {
             return;
         };
-        for (i, part) in (0_u64..).zip(&self.parts) {
+        for ((i, part), buffers) in (0_u64..).zip(&geometry.parts).zip(&self.parts) {
             if part.pass == pass {
                 let at = i * PLACEMENT_BYTES;
                 render_pass.set_vertex_buffer(1, placements.slice(at..at + PLACEMENT_BYTES));
-                part.buffers.draw(render_pass);
+                buffers.draw(render_pass);
             }
         }
     }

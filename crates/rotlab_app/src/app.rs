@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use crate::chrome::{self, Command};
 use crate::labs::Labs;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, EmbedMode};
+use crate::state::{AppState, Edit, EmbedMode, Snapshot};
 use crate::ui::{self, PanelState};
 
 /// How many frame times [`RotlabApp::frame_ms`] keeps.
@@ -130,6 +130,29 @@ impl RotlabApp {
     }
 
     /// Carries out a command from the top bar or the keyboard; returns an edit to apply.
+    /// The central panel: the running lab's picture, or the 3D scene of the rotation.
+    fn central_panel(&mut self, ui: &mut egui::Ui, snapshot: &Snapshot) {
+        let frame = scene::unfilled(egui::Frame::central_panel(ui.style()));
+        egui::CentralPanel::default().frame(frame).show(ui, |ui| {
+            let drawn = self
+                .state
+                .lab
+                .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
+            if drawn {
+                self.scene_rect = ui.max_rect();
+            } else {
+                let desc = SceneDesc {
+                    euler_angles: self
+                        .panel
+                        .shown_euler_degrees(snapshot)
+                        .map(f64::to_radians),
+                    ..SceneDesc::new(self.state.world_from_body, snapshot.convention)
+                };
+                self.scene_rect = scene::show(ui, &mut self.camera, &desc).rect;
+            }
+        });
+    }
+
     fn run(&mut self, command: Command) -> Option<Edit> {
         match command {
             Command::Edit(edit) => return Some(edit),
@@ -181,6 +204,10 @@ impl eframe::App for RotlabApp {
             self.frame_ms.push_back(seconds * 1000.0);
         }
         chrome::apply_style(ui.ctx(), self.state.lecture, self.dark);
+        // Panels are not filled by egui: one flat backdrop behind them all (see
+        // `scene::paint_backdrop`).
+        scene::paint_backdrop(ui.ctx(), ui.visuals().panel_fill);
+        let side_frame = scene::unfilled(egui::Frame::side_top_panel(ui.style()));
         let snapshot = self.state.snapshot();
         let narrow = ui.available_width() < NARROW_WIDTH;
         let mut commands = chrome::shortcuts(ui, &self.state);
@@ -188,7 +215,7 @@ impl eframe::App for RotlabApp {
 
         match self.state.embed {
             None => {
-                egui::Panel::top("top").show(ui, |ui| {
+                egui::Panel::top("top").frame(side_frame).show(ui, |ui| {
                     commands.extend(chrome::top_bar(ui, &self.state));
                 });
                 let panel = if narrow {
@@ -200,12 +227,14 @@ impl eframe::App for RotlabApp {
                         .resizable(true)
                         .default_size(340.0)
                 };
-                panel.show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| {
-                        if let Some(message) = &self.message {
-                            ui.colored_label(ui.visuals().error_fg_color, message);
-                        }
-                        edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                panel.frame(side_frame).show(ui, |ui| {
+                    scene::over_backdrop(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            if let Some(message) = &self.message {
+                                ui.colored_label(ui.visuals().error_fg_color, message);
+                            }
+                            edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                        });
                     });
                 });
             }
@@ -214,6 +243,7 @@ impl eframe::App for RotlabApp {
                 // Scene and one view: the panel, compact, under the scene.
                 egui::Panel::bottom("panel")
                     .resizable(false)
+                    .frame(side_frame)
                     .show(ui, |ui| {
                         edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
                     });
@@ -226,31 +256,19 @@ impl eframe::App for RotlabApp {
             } else {
                 egui::Panel::right("lab")
             };
-            side.resizable(true).default_size(320.0).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    edit = edit.or(self.labs.controls(ui, lab, &self.state));
+            side.resizable(true)
+                .default_size(320.0)
+                .frame(side_frame)
+                .show(ui, |ui| {
+                    scene::over_backdrop(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            edit = edit.or(self.labs.controls(ui, lab, &self.state));
+                        });
+                    });
                 });
-            });
         }
 
-        egui::CentralPanel::default().show(ui, |ui| {
-            let drawn = self
-                .state
-                .lab
-                .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
-            if drawn {
-                self.scene_rect = ui.max_rect();
-            } else {
-                let desc = SceneDesc {
-                    euler_angles: self
-                        .panel
-                        .shown_euler_degrees(&snapshot)
-                        .map(f64::to_radians),
-                    ..SceneDesc::new(self.state.world_from_body, snapshot.convention)
-                };
-                self.scene_rect = scene::show(ui, &mut self.camera, &desc).rect;
-            }
-        });
+        self.central_panel(ui, &snapshot);
         if self.show_help {
             chrome::help_window(ui.ctx(), &mut self.show_help);
         }

@@ -39,3 +39,12 @@ fn fs_blit_gamma(in: VertexOut) -> @location(0) vec4<f32> {
     let c = textureSampleLevel(scene_color, scene_sampler, in.uv, 0.0);
     return vec4<f32>(gamma_from_linear(c.rgb), 1.0);
 }
+
+// The app's backdrop: one flat colour, already in the target's encoding (see `Backdrop` in
+// gpu.rs). egui's viewport is the callback rect, which the same oversized triangle covers.
+@group(0) @binding(2) var<uniform> backdrop_color: vec4<f32>;
+
+@fragment
+fn fs_backdrop() -> @location(0) vec4<f32> {
+    return backdrop_color;
+}

@@ -113,3 +113,37 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         renderer.paint(render_pass, self.view_id);
     }
 }
+
+/// The app's backdrop for one frame: the colour behind every panel (see [`super::paint_backdrop`]).
+pub struct BackdropCallback {
+    /// sRGB-encoded components in 0..1 (egui's `Color32`, opaque).
+    pub srgb: [f32; 3],
+}
+
+impl egui_wgpu::CallbackTrait for BackdropCallback {
+    fn prepare(
+        &self,
+        _device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen_descriptor: &egui_wgpu::ScreenDescriptor,
+        _egui_encoder: &mut wgpu::CommandEncoder,
+        callback_resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        match callback_resources.get_mut::<SceneRenderer>() {
+            Some(renderer) => renderer.prepare_backdrop(queue, self.srgb),
+            None => warn_missing(),
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        callback_resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(renderer) = callback_resources.get::<SceneRenderer>() {
+            renderer.paint_backdrop(render_pass);
+        }
+    }
+}

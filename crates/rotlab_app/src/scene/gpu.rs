@@ -260,6 +260,7 @@ pub struct SceneRenderer {
     translucent_pipeline: wgpu::RenderPipeline,
     ghost_depth_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
+    backdrop: Backdrop,
     uniform_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
@@ -398,7 +399,13 @@ impl SceneRenderer {
             depth_compare: wgpu::CompareFunction::Less,
         });
 
-        let (blit_pipeline, blit_layout, sampler) = create_blit(device, target_format);
+        let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("rotlab scene blit"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
+        });
+        let (blit_pipeline, blit_layout, sampler) =
+            create_blit(device, &blit_shader, target_format);
+        let backdrop = Backdrop::new(device, &blit_shader, target_format);
 
         Self {
             sample_count,
@@ -406,6 +413,7 @@ impl SceneRenderer {
             translucent_pipeline,
             ghost_depth_pipeline,
             blit_pipeline,
+            backdrop,
             uniform_layout,
             blit_layout,
             sampler,
@@ -628,6 +636,18 @@ impl SceneRenderer {
         }
     }
 
+    /// Sets the backdrop's colour (sRGB-encoded components in 0..1, as egui's `Color32`).
+    pub fn prepare_backdrop(&mut self, queue: &wgpu::Queue, srgb: [f32; 3]) {
+        self.backdrop.set_color(queue, srgb);
+    }
+
+    /// Fills egui's viewport (the backdrop callback's rect) with the backdrop colour.
+    pub fn paint_backdrop(&self, pass: &mut wgpu::RenderPass<'static>) {
+        pass.set_pipeline(&self.backdrop.pipeline);
+        pass.set_bind_group(0, &self.backdrop.bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+
     /// Copies view `view_id`'s resolved scene into egui's pass (whose viewport egui has set to
     /// the callback rect). Nothing is drawn for an unknown or empty view.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>, view_id: u64) {
@@ -643,13 +663,9 @@ impl SceneRenderer {
 /// The pipeline that copies the resolved scene into egui's pass, its bind group layout and sampler.
 fn create_blit(
     device: &wgpu::Device,
+    blit_shader: &wgpu::ShaderModule,
     target_format: wgpu::TextureFormat,
 ) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout, wgpu::Sampler) {
-    let blit_shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("rotlab scene blit"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("blit.wgsl").into()),
-    });
-
     let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("rotlab scene blit"),
         entries: &[
@@ -680,7 +696,7 @@ fn create_blit(
         label: Some("rotlab scene blit"),
         layout: Some(&blit_pipeline_layout),
         vertex: wgpu::VertexState {
-            module: &blit_shader,
+            module: blit_shader,
             entry_point: Some("vs_blit"),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             buffers: &[],
@@ -693,7 +709,7 @@ fn create_blit(
         // Assumption: egui's pass is single-sampled (eframe `multisampling: 0`, the default).
         multisample: wgpu::MultisampleState::default(),
         fragment: Some(wgpu::FragmentState {
-            module: &blit_shader,
+            module: blit_shader,
             // egui prefers (and on the web always gets) a non-sRGB target and then expects
             // gamma-encoded colours; an sRGB target expects linear ones.
             entry_point: Some(if target_format.is_srgb() {
@@ -721,6 +737,111 @@ fn create_blit(
     });
 
     (blit_pipeline, blit_layout, sampler)
+}
+
+/// The app's backdrop: one flat colour behind every panel, drawn by the cheapest pipeline there is
+/// (one triangle, no texture, no blending), so that egui does not have to fill the panels.
+///
+/// Why: egui's own shader fills a pixel at the cost of its general path (texture filtering
+/// choices, wrap modes, dithering). On a software rasteriser (`SwiftShader`, the WebGPU of a
+/// machine without a usable GPU) that made the panel and scene backgrounds alone cost about
+/// 110 ms of rendering per 1280×720 frame, measured against about 3 ms for this flat fill.
+struct Backdrop {
+    pipeline: wgpu::RenderPipeline,
+    /// One `vec4<f32>`: the colour as the target stores it.
+    buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    /// egui's non-sRGB target takes gamma-encoded values as they are; an sRGB one wants linear.
+    target_is_srgb: bool,
+    /// The sRGB colour last written, so an unchanged colour costs no upload.
+    srgb: Option<[f32; 3]>,
+}
+
+impl Backdrop {
+    fn new(
+        device: &wgpu::Device,
+        shader: &wgpu::ShaderModule,
+        target_format: wgpu::TextureFormat,
+    ) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("rotlab backdrop"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 2,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(16),
+                },
+                count: None,
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("rotlab backdrop"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("rotlab backdrop"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: shader,
+                entry_point: Some("vs_blit"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            // The same assumptions about egui's pass as the blit: no depth, single-sampled.
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: shader,
+                entry_point: Some("fs_backdrop"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target_format,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("rotlab backdrop"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("rotlab backdrop"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 2,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Self {
+            pipeline,
+            buffer,
+            bind_group,
+            target_is_srgb: target_format.is_srgb(),
+            srgb: None,
+        }
+    }
+
+    fn set_color(&mut self, queue: &wgpu::Queue, srgb: [f32; 3]) {
+        if self.srgb == Some(srgb) {
+            return;
+        }
+        let [r, g, b] = if self.target_is_srgb {
+            srgb.map(linear_from_srgb)
+        } else {
+            srgb
+        };
+        queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&[r, g, b, 1.0_f32]));
+        self.srgb = Some(srgb);
+    }
 }
 
 /// The bind group layout of the [`Uniforms`] buffer.

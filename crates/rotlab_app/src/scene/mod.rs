@@ -123,6 +123,39 @@ pub fn passes_drawn(render_state: &egui_wgpu::RenderState) -> u64 {
     bridge::passes_drawn(render_state)
 }
 
+/// Fills the whole window with `color` (opaque), behind everything egui paints this frame; call
+/// it first in a frame, and give the panels frames without a fill ([`unfilled`]).
+///
+/// The fill is drawn by the scene renderer's flat pipeline instead of egui's: the same pixels,
+/// but on a software rasteriser egui's shader makes a full-window fill some 40× dearer (see
+/// `Backdrop` in `gpu.rs`). Needs [`init`]; without a renderer nothing is drawn.
+pub fn paint_backdrop(ctx: &egui::Context, color: egui::Color32) {
+    let srgb = color.to_opaque().to_array().map(|c| f32::from(c) / 255.0);
+    let rect = ctx.content_rect();
+    ctx.layer_painter(egui::LayerId::background())
+        .add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            bridge::BackdropCallback {
+                srgb: [srgb[0], srgb[1], srgb[2]],
+            },
+        ));
+}
+
+/// `frame` without its fill (margins and stroke kept): for panels over [`paint_backdrop`].
+pub fn unfilled(frame: egui::Frame) -> egui::Frame {
+    frame.fill(egui::Color32::TRANSPARENT)
+}
+
+/// Runs `add_contents` in a scope that tells egui its background is the backdrop (the panel
+/// fill) without painting it. egui's scroll areas fade their edges into the background colour of
+/// the frames around them; in an [`unfilled`] panel they would otherwise find none and not fade.
+pub fn over_backdrop<R>(ui: &mut egui::Ui, add_contents: impl FnOnce(&mut egui::Ui) -> R) -> R {
+    let backdrop = egui::Frame::NONE.fill(ui.visuals().panel_fill);
+    let info = egui::UiStackInfo::new(egui::UiKind::Frame).with_frame(backdrop);
+    ui.scope_builder(egui::UiBuilder::new().ui_stack_info(info), add_contents)
+        .inner
+}
+
 /// Radians of orbit per point of drag.
 const ORBIT_SENSITIVITY: f32 = 0.008;
 /// Zoom factor per point of (smooth) scroll.

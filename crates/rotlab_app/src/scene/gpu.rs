@@ -834,14 +834,22 @@ impl Backdrop {
         if self.srgb == Some(srgb) {
             return;
         }
-        let [r, g, b] = if self.target_is_srgb {
-            srgb.map(linear_from_srgb)
-        } else {
-            srgb
-        };
-        queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&[r, g, b, 1.0_f32]));
+        let rgba = backdrop_rgba(srgb, self.target_is_srgb);
+        queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&rgba));
         self.srgb = Some(srgb);
     }
+}
+
+/// What the backdrop shader writes for the sRGB colour `srgb`: the same numbers into a non-sRGB
+/// target (egui's, which holds gamma-encoded values), linear ones into an sRGB target (the
+/// hardware encodes them on write). Opaque.
+fn backdrop_rgba(srgb: [f32; 3], target_is_srgb: bool) -> [f32; 4] {
+    let [r, g, b] = if target_is_srgb {
+        srgb.map(linear_from_srgb)
+    } else {
+        srgb
+    };
+    [r, g, b, 1.0]
 }
 
 /// The bind group layout of the [`Uniforms`] buffer.
@@ -864,6 +872,24 @@ fn create_uniform_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_backdrop_is_written_in_the_targets_encoding() {
+        let panel = [27.0 / 255.0; 3];
+        // A non-sRGB target stores what it is given: egui's gamma-encoded numbers.
+        assert_eq!(
+            backdrop_rgba(panel, false),
+            [27.0 / 255.0, 27.0 / 255.0, 27.0 / 255.0, 1.0]
+        );
+        // An sRGB target encodes on write, so it is given linear values; sRGB 27 is linear
+        // ((27/255 + 0.055) / 1.055)^2.4 ≈ 0.01096.
+        let [r, g, b, a] = backdrop_rgba(panel, true);
+        assert!((r - 0.010_96).abs() < 1e-5, "{r}");
+        assert_eq!([r, r, 1.0], [g, b, a]);
+        // White and black are the same in both encodings.
+        assert_eq!(backdrop_rgba([1.0; 3], true), [1.0; 4]);
+        assert_eq!(backdrop_rgba([0.0; 3], true), [0.0, 0.0, 0.0, 1.0]);
+    }
 
     #[test]
     fn software_rasterisers_are_recognised_by_type_or_name() {

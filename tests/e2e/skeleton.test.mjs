@@ -25,6 +25,12 @@ test(`the page renders the scene on ${BACKEND} and reports its state`, async () 
   assert.ok(distinctColours(png, sceneRect) > 20, 'scene looks blank');
   assert.ok(countColour(png, [220, 60, 60], { rect: sceneRect, tolerance: 60 }) > 30, 'no red x axis in the scene');
   assert.ok(countColour(png, [70, 190, 80], { rect: sceneRect, tolerance: 60 }) > 30, 'no green y axis in the scene');
+  // The panel's background is the renderer's flat backdrop (egui fills no panel): between its
+  // text it is exactly the dark theme's panel colour.
+  const panelRect = [0, 30, 330, png.height];
+  const panelPixels = (panelRect[2] - panelRect[0]) * (panelRect[3] - panelRect[1]);
+  const background = countColour(png, [27, 27, 27], { rect: panelRect, tolerance: 1 });
+  assert.ok(background > 0.4 * panelPixels, `only ${background} of ${panelPixels} panel pixels have the panel colour`);
   assert.deepEqual(errors, []);
 });
 

@@ -101,6 +101,7 @@ async function dragAndIdle(browser) {
     await page.mouse.move(x0, y0);
     await page.mouse.down();
     const before = await frames();
+    const dragStart = Date.now();
     // Software rendering on a busy 2-core machine can draw only a few frames a second.
     const deadline = Date.now() + 240_000;
     let step = 0;
@@ -111,13 +112,17 @@ async function dragAndIdle(browser) {
         await page.mouse.move(x0 + 120 * Math.sin(a), y0 + 60 * Math.sin(2 * a));
       }
     }
-    await page.mouse.up();
     const dragged = (await frames()) - before;
+    const dragSeconds = (Date.now() - dragStart) / 1000;
+    await page.mouse.up();
     const times = await page.evaluate(() => window.rotlab.frameTimesMs());
     const drag = times.slice(-Math.min(dragged, times.length)).sort((a, b) => a - b);
     console.log(`drag_frames=${drag.length}`);
     console.log(`frame_ms_p50=${quantile(drag, 0.5).toFixed(2)}`);
     console.log(`frame_ms_p95=${quantile(drag, 0.95).toFixed(2)}`);
+    // How smooth the drag looks: frames drawn per second of dragging (on a software renderer
+    // this is bound by the GPU process, not by the page's own frame time).
+    console.log(`drag_fps=${(dragged / dragSeconds).toFixed(1)}`);
     // The same drag again for TRACED_FRAMES frames under a Chrome trace: the main thread's own
     // CPU time in each animation-frame task (the trace's thread time), beside its wall time. On a
     // software renderer the emulated GPU competes for the same two cores, so the wall time above
@@ -143,11 +148,13 @@ async function dragAndIdle(browser) {
     await page.mouse.move(sx, sy);
     await page.mouse.down();
     const turnBefore = await frames();
+    const turnStart = Date.now();
     while ((await frames()) - turnBefore < DRAG_FRAMES && Date.now() < deadline + 360_000) {
       for (let i = 0; i < 20; i++) await page.mouse.move(...turnMove());
     }
     const turned = await page.evaluate(() => window.rotlab.state().quaternion.join());
     const turnFrames = (await frames()) - turnBefore;
+    console.log(`turn_fps=${(turnFrames / ((Date.now() - turnStart) / 1000)).toFixed(1)}`);
     const turnTimes = (await page.evaluate(() => window.rotlab.frameTimesMs()))
       .slice(-turnFrames).sort((a, b) => a - b);
     console.log(`turn_frames=${turned === startRotation ? 0 : turnTimes.length}`);

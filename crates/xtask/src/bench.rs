@@ -281,6 +281,12 @@ fn frame_rows(table: &mut Table, m: &Measured) {
         "",
         "",
     );
+    table.row(
+        "frames drawn per second during those two drags (orbit / turn)",
+        &format!("{} / {}", m.browser("drag_fps"), m.browser("turn_fps")),
+        "",
+        "",
+    );
 }
 
 fn target_dir() -> PathBuf {

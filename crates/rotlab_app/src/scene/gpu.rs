@@ -660,6 +660,47 @@ impl SceneRenderer {
     }
 }
 
+/// A pipeline that draws into egui's render pass: `vs_blit`'s one oversized triangle covering
+/// the callback's viewport, then `fragment_entry` of `shader`, unblended.
+fn egui_pass_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    fragment_entry: &str,
+    target_format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: shader,
+            entry_point: Some("vs_blit"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        // Assumption: egui's render pass has no depth attachment (eframe `depth_buffer: 0`, the
+        // app's setting on web and native; kittest has none). A depth buffer there would need a
+        // matching `DepthStencilState` here.
+        depth_stencil: None,
+        // Assumption: egui's pass is single-sampled (eframe `multisampling: 0`, the default).
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: shader,
+            entry_point: Some(fragment_entry),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: target_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// The pipeline that copies the resolved scene into egui's pass, its bind group layout and sampler.
 fn create_blit(
     device: &wgpu::Device,
@@ -692,41 +733,21 @@ fn create_blit(
         bind_group_layouts: &[Some(&blit_layout)],
         immediate_size: 0,
     });
-    let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("rotlab scene blit"),
-        layout: Some(&blit_pipeline_layout),
-        vertex: wgpu::VertexState {
-            module: blit_shader,
-            entry_point: Some("vs_blit"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        // Assumption: egui's render pass has no depth attachment (eframe `depth_buffer: 0`, the
-        // app's setting on web and native; kittest has none). A depth buffer there would need a
-        // matching `DepthStencilState` here.
-        depth_stencil: None,
-        // Assumption: egui's pass is single-sampled (eframe `multisampling: 0`, the default).
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: blit_shader,
-            // egui prefers (and on the web always gets) a non-sRGB target and then expects
-            // gamma-encoded colours; an sRGB target expects linear ones.
-            entry_point: Some(if target_format.is_srgb() {
-                "fs_blit_linear"
-            } else {
-                "fs_blit_gamma"
-            }),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format: target_format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    // egui prefers (and on the web always gets) a non-sRGB target and then expects
+    // gamma-encoded colours; an sRGB target expects linear ones.
+    let fragment_entry = if target_format.is_srgb() {
+        "fs_blit_linear"
+    } else {
+        "fs_blit_gamma"
+    };
+    let blit_pipeline = egui_pass_pipeline(
+        device,
+        "rotlab scene blit",
+        &blit_pipeline_layout,
+        blit_shader,
+        fragment_entry,
+        target_format,
+    );
     // The resolved texture has exactly the viewport's pixel size, so nearest sampling at
     // pixel centres copies texels one to one.
     let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -781,32 +802,14 @@ impl Backdrop {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("rotlab backdrop"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: shader,
-                entry_point: Some("vs_blit"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            // The same assumptions about egui's pass as the blit: no depth, single-sampled.
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: shader,
-                entry_point: Some("fs_backdrop"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: target_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = egui_pass_pipeline(
+            device,
+            "rotlab backdrop",
+            &pipeline_layout,
+            shader,
+            "fs_backdrop",
+            target_format,
+        );
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("rotlab backdrop"),
             size: 16,

@@ -222,3 +222,37 @@ fn an_unchanged_scene_reuses_its_picture_and_any_change_redraws_it() {
         "back at the start, the picture is the first one again"
     );
 }
+
+/// The value of a future that is already ready (native wgpu reports validation errors at once).
+fn ready_now<F: std::future::Future>(future: F) -> F::Output {
+    let mut future = std::pin::pin!(future);
+    let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
+    match future.as_mut().poll(&mut cx) {
+        std::task::Poll::Ready(value) => value,
+        std::task::Poll::Pending => panic!("native wgpu's error scope was not ready"),
+    }
+}
+
+#[test]
+fn the_renderer_warms_up_every_pipeline_without_an_error_and_draws_no_picture() {
+    for samples in [1, 4] {
+        let render_state = create_render_state(
+            default_wgpu_setup(),
+            eframe::egui_wgpu::RendererOptions::PREDICTABLE,
+        );
+        let scope = render_state
+            .device
+            .push_error_scope(eframe::egui_wgpu::wgpu::ErrorFilter::Validation);
+        assert_eq!(
+            scene::init_with(&render_state, scene::Msaa::Samples(samples)),
+            samples
+        );
+        let error = ready_now(scope.pop());
+        assert!(error.is_none(), "{samples}× MSAA: {error:?}");
+        assert_eq!(
+            scene::passes_drawn(&render_state),
+            0,
+            "the warm-up counted as a picture"
+        );
+    }
+}

@@ -33,6 +33,7 @@ pub fn init(render_state: &egui_wgpu::RenderState, msaa: Msaa) -> u32 {
         render_state.target_format,
         msaa,
     );
+    scene.warm_up(&render_state.device, &render_state.queue);
     let samples = scene.sample_count();
     renderer.callback_resources.insert(scene);
     samples

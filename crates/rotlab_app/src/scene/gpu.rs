@@ -261,6 +261,8 @@ pub struct SceneRenderer {
     ghost_depth_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
     backdrop: Backdrop,
+    /// egui's output format, the format of the pass the blit and the backdrop draw into.
+    target_format: wgpu::TextureFormat,
     uniform_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
@@ -305,6 +307,64 @@ struct ScenePipelineDesc<'a> {
     depth_compare: wgpu::CompareFunction,
 }
 
+/// One of the scene's pipelines: `scene.wgsl` on the [`Vertex`] + [`Placement`] layout into the
+/// offscreen targets; `d` says how it blends, writes and tests depth.
+fn scene_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    sample_count: u32,
+    d: &ScenePipelineDesc<'_>,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(d.label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module: shader,
+                entry_point: Some("vs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: size_of::<Vertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
+                    }),
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: PLACEMENT_BYTES,
+                        step_mode: wgpu::VertexStepMode::Instance,
+                        attributes: &wgpu::vertex_attr_array![3 => Float32x3, 4 => Float32x3, 5 => Float32x3],
+                    }),
+                ],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                // Two-sided lighting in the shader; thin parts (wings, fin, grid) need both faces.
+                cull_mode: None,
+                ..wgpu::PrimitiveState::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(d.depth_write),
+                depth_compare: Some(d.depth_compare),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: sample_count, mask: !0, alpha_to_coverage_enabled: false },
+            fragment: Some(wgpu::FragmentState {
+                module: shader,
+                entry_point: Some("fs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: SCENE_FORMAT,
+                    blend: d.blend,
+                    write_mask: d.write_mask,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+}
+
 impl SceneRenderer {
     /// Creates the pipelines and fixed resources. `target_format` is egui's output format.
     #[must_use]
@@ -328,53 +388,7 @@ impl SceneRenderer {
         });
 
         let make_scene_pipeline = |d: &ScenePipelineDesc<'_>| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(d.label),
-                layout: Some(&scene_layout),
-                vertex: wgpu::VertexState {
-                    module: &scene_shader,
-                    entry_point: Some("vs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers: &[
-                        Some(wgpu::VertexBufferLayout {
-                            array_stride: size_of::<Vertex>() as u64,
-                            step_mode: wgpu::VertexStepMode::Vertex,
-                            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
-                        }),
-                        Some(wgpu::VertexBufferLayout {
-                            array_stride: PLACEMENT_BYTES,
-                            step_mode: wgpu::VertexStepMode::Instance,
-                            attributes: &wgpu::vertex_attr_array![3 => Float32x3, 4 => Float32x3, 5 => Float32x3],
-                        }),
-                    ],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    // Two-sided lighting in the shader; thin parts (wings, fin, grid) need both faces.
-                    cull_mode: None,
-                    ..wgpu::PrimitiveState::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(d.depth_write),
-                    depth_compare: Some(d.depth_compare),
-                    stencil: wgpu::StencilState::default(),
-                    bias: wgpu::DepthBiasState::default(),
-                }),
-                multisample: wgpu::MultisampleState { count: sample_count, mask: !0, alpha_to_coverage_enabled: false },
-                fragment: Some(wgpu::FragmentState {
-                    module: &scene_shader,
-                    entry_point: Some("fs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: SCENE_FORMAT,
-                        blend: d.blend,
-                        write_mask: d.write_mask,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+            scene_pipeline(device, &scene_layout, &scene_shader, sample_count, d)
         };
         let opaque_pipeline = make_scene_pipeline(&ScenePipelineDesc {
             label: "rotlab scene opaque",
@@ -414,6 +428,7 @@ impl SceneRenderer {
             ghost_depth_pipeline,
             blit_pipeline,
             backdrop,
+            target_format,
             uniform_layout,
             blit_layout,
             sampler,
@@ -432,6 +447,108 @@ impl SceneRenderer {
     #[must_use]
     pub fn passes_drawn(&self) -> u64 {
         self.passes_drawn
+    }
+
+    /// Draws one empty triangle with every pipeline, into 1×1 targets of the real formats, and
+    /// submits it. A driver that compiles on first use does that now, while the app lays out
+    /// its first frame, instead of when that frame is presented: `SwiftShader` (Chromium's
+    /// software GPU) JIT-compiles each pipeline's draw routines at its first draw. The submit
+    /// also hands the pipelines to a browser's GPU process now (WebGPU batches commands until
+    /// a submit), so it builds them in parallel with the first frame. Nothing here is visible.
+    pub fn warm_up(&self, device: &wgpu::Device, queue: &wgpu::Queue) {
+        let targets = self.create_targets(device, [1, 1]);
+        let view = self.create_view(device);
+        let zeroed = |label: &str, size: u64, usage: wgpu::BufferUsages| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        let vertices = zeroed(
+            "rotlab warm-up vertices",
+            3 * size_of::<Vertex>() as u64,
+            wgpu::BufferUsages::VERTEX,
+        );
+        let placement = zeroed(
+            "rotlab warm-up placement",
+            PLACEMENT_BYTES,
+            wgpu::BufferUsages::VERTEX,
+        );
+        let indices = zeroed(
+            "rotlab warm-up indices",
+            3 * size_of::<u32>() as u64,
+            wgpu::BufferUsages::INDEX,
+        );
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("rotlab warm-up"),
+        });
+        {
+            let mut pass = begin_scene_pass(&mut encoder, &targets);
+            pass.set_bind_group(0, &view.uniform_bind_group, &[]);
+            pass.set_vertex_buffer(0, vertices.slice(..));
+            pass.set_vertex_buffer(1, placement.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            for pipeline in [
+                &self.opaque_pipeline,
+                &self.translucent_pipeline,
+                &self.ghost_depth_pipeline,
+            ] {
+                pass.set_pipeline(pipeline);
+                pass.draw_indexed(0..3, 0, 0..1);
+            }
+        }
+        self.warm_up_egui_pass(device, &mut encoder, &targets);
+        queue.submit([encoder.finish()]);
+    }
+
+    /// The backdrop and the blit, drawn once into a 1×1 texture of egui's format (see
+    /// [`Self::warm_up`]).
+    fn warm_up_egui_pass(
+        &self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        targets: &Targets,
+    ) {
+        let target = device
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some("rotlab warm-up target"),
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: self.target_format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            })
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("rotlab warm-up egui pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&self.backdrop.pipeline);
+        pass.set_bind_group(0, &self.backdrop.bind_group, &[]);
+        pass.draw(0..3, 0..1);
+        pass.set_pipeline(&self.blit_pipeline);
+        pass.set_bind_group(0, &targets.blit_bind_group, &[]);
+        pass.draw(0..3, 0..1);
     }
 
     fn create_targets(&self, device: &wgpu::Device, size: [u32; 2]) -> Targets {
@@ -592,36 +709,7 @@ impl SceneRenderer {
         queue.write_buffer(&view.uniform_buffer, 0, bytemuck::bytes_of(&uniforms));
         view.drawn = Some(uniforms);
         self.passes_drawn += 1;
-        let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));
-        let (color_view, resolve_target, store) = match &targets.msaa_view {
-            Some(msaa) => (msaa, Some(&targets.resolved_view), wgpu::StoreOp::Discard),
-            None => (&targets.resolved_view, None, wgpu::StoreOp::Store),
-        };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            // No label: this descriptor is built every frame, and on WebGPU a label is one more
-            // string handed to the browser.
-            label: None,
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: color_view,
-                depth_slice: None,
-                resolve_target,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
-                    store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = begin_scene_pass(encoder, targets);
         pass.set_bind_group(0, &view.uniform_bind_group, &[]);
         // Opaque parts, translucent sectors, then the ghost: depth only, then its front layer
         // blended.
@@ -658,6 +746,44 @@ impl SceneRenderer {
         pass.set_bind_group(0, &targets.blit_bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
+}
+
+/// Begins the scene's render pass into `targets`: colour cleared to the scene background (and
+/// resolved when multisampled), depth cleared and discarded afterwards.
+fn begin_scene_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    targets: &Targets,
+) -> wgpu::RenderPass<'e> {
+    let [r, g, b] = BACKGROUND_SRGB.map(|c| f64::from(linear_from_srgb(c)));
+    let (color_view, resolve_target, store) = match &targets.msaa_view {
+        Some(msaa) => (msaa, Some(&targets.resolved_view), wgpu::StoreOp::Discard),
+        None => (&targets.resolved_view, None, wgpu::StoreOp::Store),
+    };
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        // No label: this descriptor is built every frame, and on WebGPU a label is one more
+        // string handed to the browser.
+        label: None,
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: color_view,
+            depth_slice: None,
+            resolve_target,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &targets.depth_view,
+            depth_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(1.0),
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 /// A pipeline that draws into egui's render pass: `vs_blit`'s one oversized triangle covering

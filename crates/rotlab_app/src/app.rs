@@ -129,7 +129,6 @@ impl RotlabApp {
         json
     }
 
-    /// Carries out a command from the top bar or the keyboard; returns an edit to apply.
     /// The central panel: the running lab's picture, or the 3D scene of the rotation.
     fn central_panel(&mut self, ui: &mut egui::Ui, snapshot: &Snapshot) {
         let frame = scene::unfilled(egui::Frame::central_panel(ui.style()));
@@ -153,6 +152,7 @@ impl RotlabApp {
         });
     }
 
+    /// Carries out a command from the top bar or the keyboard; returns an edit to apply.
     fn run(&mut self, command: Command) -> Option<Edit> {
         match command {
             Command::Edit(edit) => return Some(edit),

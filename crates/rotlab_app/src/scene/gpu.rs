@@ -910,19 +910,13 @@ impl Backdrop {
         shader: &wgpu::ShaderModule,
         target_format: wgpu::TextureFormat,
     ) -> Self {
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("rotlab backdrop"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 2,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(16),
-                },
-                count: None,
-            }],
-        });
+        let layout = uniform_buffer_layout(
+            device,
+            "rotlab backdrop",
+            2,
+            wgpu::ShaderStages::FRAGMENT,
+            16,
+        );
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("rotlab backdrop"),
             bind_group_layouts: &[Some(&layout)],
@@ -983,15 +977,32 @@ fn backdrop_rgba(srgb: [f32; 3], target_is_srgb: bool) -> [f32; 4] {
 
 /// The bind group layout of the [`Uniforms`] buffer.
 fn create_uniform_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    uniform_buffer_layout(
+        device,
+        "rotlab scene uniforms",
+        0,
+        wgpu::ShaderStages::VERTEX_FRAGMENT,
+        size_of::<Uniforms>() as u64,
+    )
+}
+
+/// A bind group layout of one uniform buffer of `size` bytes at `binding`, seen by `visibility`.
+fn uniform_buffer_layout(
+    device: &wgpu::Device,
+    label: &str,
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    size: u64,
+) -> wgpu::BindGroupLayout {
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("rotlab scene uniforms"),
+        label: Some(label),
         entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            binding,
+            visibility,
             ty: wgpu::BindingType::Buffer {
                 ty: wgpu::BufferBindingType::Uniform,
                 has_dynamic_offset: false,
-                min_binding_size: wgpu::BufferSize::new(size_of::<Uniforms>() as u64),
+                min_binding_size: wgpu::BufferSize::new(size),
             },
             count: None,
         }],

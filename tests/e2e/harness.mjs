@@ -12,9 +12,25 @@ export const BACKEND = process.env.ROTLAB_BACKEND || 'webgl2';
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const SCREENSHOTS = path.resolve(here, '../../target/screenshots');
 
+// Chromium keeps only the last `--disable-features`, so this one repeats the features Playwright
+// turns off (its own switch comes first) and adds the omnibox popup: headless Chromium 156 loads
+// that WebUI (chrome://omnibox-popup.top-chrome) into a renderer of its own for every new window,
+// i.e. for every browser context, about 0.3 s of CPU competing with the page under test on two
+// cores. A user's browser opens it once with its window, not with each page.
+const DISABLED_FEATURES = [
+  'WebUIOmniboxPopup', 'WebUIOmniboxAimPopup',
+  // Playwright's list (playwright-core 1.66), minus the Windows / Edge-only entries.
+  'AvoidUnnecessaryBeforeUnloadCheckSync', 'DestroyProfileOnBrowserClose', 'HttpsUpgrades',
+  'HttpsFirstBalancedModeAutoEnable', 'LensOverlay', 'MediaRouter', 'PaintHolding',
+  'SuppressFullscreenFromUnfocusedView', 'ThirdPartyStoragePartitioning',
+  'AvoidCorsURLLoaderRestartOnRedirect', 'OptimizationHints', 'NetworkTimeServiceQuerying',
+  'AimEnabled', 'PreconnectToSearch',
+];
+
 const FLAGS = [
   '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage',
+  `--disable-features=${DISABLED_FEATURES.join(',')}`,
   // Software rendering: WebGL2 through ANGLE/SwiftShader, WebGPU through SwiftShader's Vulkan.
   '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
   '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader',
@@ -30,7 +46,7 @@ export async function launch({ flags = FLAGS } = {}) {
 }
 
 /// Flags for a browser with neither WebGPU nor WebGL (the fallback message test).
-export const NO_GPU_FLAGS = [...FLAGS.slice(0, 7), '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
+export const NO_GPU_FLAGS = [...FLAGS.slice(0, 8), '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
 
 const openContexts = new Set();
 

@@ -27,10 +27,15 @@ const DISABLED_FEATURES = [
   'AimEnabled', 'PreconnectToSearch',
 ];
 
-const FLAGS = [
+// Every browser the tests launch: no sandbox (root), nothing from the network, a quiet profile.
+const BASE_FLAGS = [
   '--no-sandbox', '--disable-quic', '--no-first-run', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--disable-dev-shm-usage',
   `--disable-features=${DISABLED_FEATURES.join(',')}`,
+];
+
+const FLAGS = [
+  ...BASE_FLAGS,
   // Software rendering: WebGL2 through ANGLE/SwiftShader, WebGPU through SwiftShader's Vulkan.
   '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
   '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader',
@@ -46,7 +51,7 @@ export async function launch({ flags = FLAGS } = {}) {
 }
 
 /// Flags for a browser with neither WebGPU nor WebGL (the fallback message test).
-export const NO_GPU_FLAGS = [...FLAGS.slice(0, 8), '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
+export const NO_GPU_FLAGS = [...BASE_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
 
 const openContexts = new Set();
 

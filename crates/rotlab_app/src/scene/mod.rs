@@ -309,11 +309,6 @@ const LABEL_FULL_SIZE_SCENE: f32 = 420.0;
 /// below, right, left, diagonally, then twice as far) that overlaps none and stays inside
 /// `bounds`. When every spot overlaps something, the one that covers the least.
 fn place_labels(anchors: &[(egui::Pos2, egui::Vec2)], bounds: egui::Rect) -> Vec<egui::Pos2> {
-    // What must not overlap: the text's box without most of the line's leading above and below
-    // the letters, so two labels on neighbouring lines do not count as overlapping.
-    let ink = |centre: egui::Pos2, size: egui::Vec2| {
-        egui::Rect::from_center_size(centre, size * egui::vec2(1.0, 0.8))
-    };
     let mut placed: Vec<egui::Rect> = Vec::with_capacity(anchors.len());
     let mut centres = Vec::with_capacity(anchors.len());
     for &(anchor, size) in anchors {
@@ -327,7 +322,7 @@ fn place_labels(anchors: &[(egui::Pos2, egui::Vec2)], bounds: egui::Rect) -> Vec
                 })
                 .sum()
         };
-        let (dx, dy) = (size.x + 1.0, size.y * 0.8 + 1.0);
+        let (dx, dy) = (size.x + 1.0, size.y * INK_HEIGHT + 1.0);
         let mut best = (anchor, covered(anchor));
         'search: for reach in [1.0, 2.0] {
             for (x, y) in [
@@ -359,6 +354,16 @@ fn place_labels(anchors: &[(egui::Pos2, egui::Vec2)], bounds: egui::Rect) -> Vec
     centres
 }
 
+/// The share of a label's line height its letters fill.
+const INK_HEIGHT: f32 = 0.8;
+
+/// What of a label centred at `centre` must not overlap another: the text's box without most of
+/// the line's leading above and below the letters, so two labels on neighbouring lines do not
+/// count as overlapping.
+fn ink(centre: egui::Pos2, size: egui::Vec2) -> egui::Rect {
+    egui::Rect::from_center_size(centre, size * egui::vec2(1.0, INK_HEIGHT))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -379,10 +384,7 @@ mod tests {
             egui::pos2(40.0, 30.0),
             "a lone label stays at its anchor"
         );
-        let rects: Vec<_> = centres
-            .iter()
-            .map(|&c| egui::Rect::from_center_size(c, size * egui::vec2(1.0, 0.8)))
-            .collect();
+        let rects: Vec<_> = centres.iter().map(|&c| ink(c, size)).collect();
         for (i, a) in rects.iter().enumerate() {
             let whole = egui::Rect::from_center_size(centres[i], size);
             assert!(

@@ -4,10 +4,12 @@ use std::fmt::Write as _;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::chrome::{self, Command};
+use crate::chrome;
+use crate::command::{self, Command};
 use crate::labs::Labs;
+use crate::platform;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, EmbedMode, Snapshot};
+use crate::state::{AppState, Edit, Edits, EmbedMode, Preset, Snapshot};
 use crate::ui::{self, PanelState};
 
 /// How many frame times [`RotlabApp::frame_ms`] keeps.
@@ -53,6 +55,8 @@ pub struct RotlabApp {
     /// coming (eframe captures a frame later, and on WebGL2 the read-back completes only in a
     /// later frame's submit), for at most [`SCREENSHOT_WAIT_S`] after the request.
     screenshot: Option<PendingScreenshot>,
+    /// The page's address bar (web), kept showing the state's fragment.
+    address_bar: platform::AddressBar,
     ctx: egui::Context,
 }
 
@@ -82,10 +86,11 @@ impl RotlabApp {
             dark: true,
             scene_rect: egui::Rect::NOTHING,
             screenshot: None,
+            address_bar: platform::AddressBar::new(),
             ctx: cc.egui_ctx.clone(),
         };
         if let Some(f) = fragment.filter(|f| !f.trim_start_matches('#').is_empty())
-            && let Err(e) = app.state.apply_fragment(f)
+            && let Err(e) = app.set_fragment(f)
         {
             app.message = Some(format!("URL fragment ignored: {e}"));
         }
@@ -97,15 +102,55 @@ impl RotlabApp {
     /// # Errors
     /// What is wrong with the fragment, in words.
     pub fn set_fragment(&mut self, fragment: &str) -> Result<(), String> {
-        let result = self.state.apply_fragment(fragment);
-        self.ctx.request_repaint();
-        result
+        let edits = AppState::fragment_edits(fragment)?;
+        self.apply_all(edits);
+        Ok(())
+    }
+
+    /// A `hashchange`: applies the fragment and shows any error in the panel.
+    pub fn hash_changed(&mut self, fragment: &str) {
+        // The address bar now says something else: the next frame writes the state's fragment.
+        self.address_bar.forget();
+        self.message = self
+            .set_fragment(fragment)
+            .err()
+            .map(|e| format!("URL fragment ignored: {e}"));
+    }
+
+    /// Applies a frame's edits in the order they were made, in one place.
+    fn apply_all(&mut self, edits: impl IntoIterator<Item = Edit>) {
+        let mut any = false;
+        for edit in edits {
+            // A lab opened without a rotation of its own (the menu, `lab=tour`) sets its preset
+            // right after, in the same frame.
+            let opened = match edit {
+                Edit::Lab(Some(lab))
+                | Edit::Preset(Preset {
+                    lab: Some(Some(lab)),
+                    rotation: None,
+                    ..
+                }) => Some(lab).filter(|&lab| self.state.lab() != Some(lab)),
+                _ => None,
+            };
+            self.state.apply(edit);
+            if let Some(preset) = opened.and_then(|lab| self.labs.opened(lab)) {
+                self.state.apply(preset);
+            }
+            any = true;
+        }
+        if any {
+            self.message = None;
+            self.ctx.request_repaint();
+        }
     }
 
     /// The `rotlab.state()` object as JSON, with the camera added.
     #[must_use]
     pub fn state_json(&self) -> String {
-        let mut json = self.state.snapshot().to_json(&self.backend, self.state.lab);
+        let mut json = self
+            .state
+            .snapshot()
+            .to_json(&self.backend, self.state.lab());
         json.pop();
         let _ = write!(
             json,
@@ -114,12 +159,12 @@ impl RotlabApp {
             f64::from(self.camera.pitch.to_degrees()),
             f64::from(self.camera.distance),
             self.msaa_samples,
-            self.state.lecture,
+            self.state.lecture(),
             self.state
-                .embed
+                .embed()
                 .map_or_else(|| "null".to_owned(), |e| format!("\"{}\"", e.name())),
             self.state
-                .views
+                .views()
                 .names()
                 .iter()
                 .map(|n| format!("\"{n}\""))
@@ -135,17 +180,14 @@ impl RotlabApp {
         egui::CentralPanel::default().frame(frame).show(ui, |ui| {
             let drawn = self
                 .state
-                .lab
+                .lab()
                 .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
             if drawn {
                 self.scene_rect = ui.max_rect();
             } else {
                 let desc = SceneDesc {
-                    euler_angles: self
-                        .panel
-                        .shown_euler_degrees(snapshot)
-                        .map(f64::to_radians),
-                    ..SceneDesc::new(self.state.world_from_body, snapshot.convention)
+                    euler_angles: snapshot.euler_degrees.map(f64::to_radians),
+                    ..SceneDesc::new(self.state.world_from_body(), snapshot.convention)
                 };
                 self.scene_rect = scene::show(ui, &mut self.camera, &desc).rect;
             }
@@ -153,13 +195,14 @@ impl RotlabApp {
     }
 
     /// Carries out a command from the top bar or the keyboard; returns an edit to apply.
-    fn run(&mut self, command: Command) -> Option<Edit> {
+    fn run(&mut self, command: Command, edits: &mut Edits) {
         match command {
-            Command::Edit(edit) => return Some(edit),
+            Command::Edit(edit) => edits.push(edit),
+            Command::ToggleLecture => edits.push(Edit::Lecture(!self.state.lecture())),
             Command::ToggleHelp => self.show_help = !self.show_help,
             Command::CloseHelp => self.show_help = false,
             Command::ToggleTheme => self.dark = !self.dark,
-            Command::ToggleFullscreen => toggle_fullscreen(&self.ctx),
+            Command::ToggleFullscreen => platform::toggle_fullscreen(&self.ctx),
             Command::SavePng => {
                 let (rect, ppp) = (self.scene_rect, self.ctx.pixels_per_point());
                 let done = Arc::new(AtomicBool::new(false));
@@ -175,13 +218,15 @@ impl RotlabApp {
                     );
                 });
             }
-            Command::CopyLink => self.ctx.copy_text(share_link(&self.state.fragment())),
+            Command::CopyLink => self
+                .ctx
+                .copy_text(platform::share_link(&self.state.fragment())),
             Command::Next | Command::Previous | Command::PlayPause => {
-                let lab = self.state.lab?;
-                return self.labs.command(lab, command);
+                if let Some(lab) = self.state.lab() {
+                    edits.extend(self.labs.command(lab, command));
+                }
             }
         }
-        None
     }
 }
 
@@ -203,17 +248,17 @@ impl eframe::App for RotlabApp {
             }
             self.frame_ms.push_back(seconds * 1000.0);
         }
-        chrome::apply_style(ui.ctx(), self.state.lecture, self.dark);
+        chrome::apply_style(ui.ctx(), self.state.lecture(), self.dark);
         // Panels are not filled by egui: one flat backdrop behind them all (see
         // `scene::paint_backdrop`).
         scene::paint_backdrop(ui.ctx(), ui.visuals().panel_fill);
         let side_frame = scene::unfilled(egui::Frame::side_top_panel(ui.style()));
         let snapshot = self.state.snapshot();
         let narrow = ui.available_width() < NARROW_WIDTH;
-        let mut commands = chrome::shortcuts(ui, &self.state);
-        let mut edit = None;
+        let mut commands = command::pressed(ui);
+        let mut edits = Edits::default();
 
-        match self.state.embed {
+        match self.state.embed() {
             None => {
                 egui::Panel::top("top").frame(side_frame).show(ui, |ui| {
                     commands.extend(chrome::top_bar(ui, &self.state));
@@ -233,7 +278,7 @@ impl eframe::App for RotlabApp {
                             if let Some(message) = &self.message {
                                 ui.colored_label(ui.visuals().error_fg_color, message);
                             }
-                            edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                            ui::panel(ui, &self.state, &snapshot, &mut self.panel, &mut edits);
                         });
                     });
                 });
@@ -245,12 +290,12 @@ impl eframe::App for RotlabApp {
                     .resizable(false)
                     .frame(side_frame)
                     .show(ui, |ui| {
-                        edit = edit.or(ui::panel(ui, &self.state, &snapshot, &mut self.panel));
+                        ui::panel(ui, &self.state, &snapshot, &mut self.panel, &mut edits);
                     });
             }
         }
 
-        if let Some(lab) = self.state.lab {
+        if let Some(lab) = self.state.lab() {
             let side = if narrow {
                 egui::Panel::bottom("lab")
             } else {
@@ -262,7 +307,7 @@ impl eframe::App for RotlabApp {
                 .show(ui, |ui| {
                     scene::over_backdrop(ui, |ui| {
                         egui::ScrollArea::vertical().show(ui, |ui| {
-                            edit = edit.or(self.labs.controls(ui, lab, &self.state));
+                            edits.extend(self.labs.controls(ui, lab, &self.state));
                         });
                     });
                 });
@@ -274,13 +319,9 @@ impl eframe::App for RotlabApp {
         }
 
         for command in commands {
-            edit = edit.or(self.run(command));
+            self.run(command, &mut edits);
         }
-        if let Some(edit) = edit {
-            self.state.apply(edit);
-            self.message = None;
-            ui.ctx().request_repaint();
-        }
+        self.apply_all(edits.take());
         if let Some(pending) = &self.screenshot {
             let now = ui.input(|i| i.time);
             if pending.done.load(Ordering::Relaxed) || now > pending.until {
@@ -293,38 +334,12 @@ impl eframe::App for RotlabApp {
         if self.labs.animating() {
             ui.ctx().request_repaint();
         }
-        #[cfg(target_arch = "wasm32")]
-        crate::web::sync_fragment(ui.ctx(), &self.state.fragment());
+        self.address_bar.sync(ui.ctx(), &self.state.fragment());
         self.frames += 1;
     }
 
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(self)
-    }
-}
-
-/// The link that reproduces the state: the page URL with the fragment (web), or the fragment.
-fn share_link(fragment: &str) -> String {
-    #[cfg(target_arch = "wasm32")]
-    {
-        crate::web::page_url_with_fragment(fragment)
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        format!("#{fragment}")
-    }
-}
-
-fn toggle_fullscreen(ctx: &egui::Context) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let _ = ctx;
-        crate::web::toggle_fullscreen();
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
-        ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
     }
 }

@@ -1,111 +1,25 @@
-//! Everything around the panel and the scene: the top bar, keyboard shortcuts and their "?"
-//! overlay, lecture mode and themes. These produce [`Command`]s; the app carries them out.
+//! Everything around the panel and the scene: the top bar, the "?" overlay of the shortcuts,
+//! lecture mode and themes. These produce [`Command`]s; the app carries them out.
 
+use crate::command::{Command, SHORTCUTS};
 use crate::state::{AppState, Edit, LabKind, PanelView};
-
-/// Keyboard shortcuts, as listed in the "?" overlay and the README.
-pub const SHORTCUTS: [(&str, &str); 12] = [
-    ("Ctrl+Z", "undo the last rotation edit"),
-    ("Ctrl+Shift+Z", "redo"),
-    ("R", "reset to the identity rotation"),
-    ("L", "lecture mode on/off (large type, high contrast)"),
-    ("T", "light/dark theme"),
-    ("F", "fullscreen on/off"),
-    ("S", "save the scene as PNG"),
-    ("C", "copy the share link"),
-    ("N / P", "next / previous step (labs and tour)"),
-    ("Space", "play / pause (labs)"),
-    ("?", "show this list"),
-    ("Esc", "close this list"),
-];
-
-/// Something the user asked for outside the panel.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Command {
-    /// A change to the state.
-    Edit(Edit),
-    /// Show or hide the shortcut overlay.
-    ToggleHelp,
-    /// Close the shortcut overlay.
-    CloseHelp,
-    /// Switch between the light and the dark theme.
-    ToggleTheme,
-    /// Fullscreen on/off.
-    ToggleFullscreen,
-    /// Save the scene as a PNG file.
-    SavePng,
-    /// Copy the share link (the page URL with the state's fragment).
-    CopyLink,
-    /// Next step of the open lab.
-    Next,
-    /// Previous step of the open lab.
-    Previous,
-    /// Play or pause the open lab.
-    PlayPause,
-}
-
-/// Reads the keyboard shortcuts of this frame (none while a text field has the keyboard).
-#[must_use]
-pub fn shortcuts(ui: &egui::Ui, state: &AppState) -> Vec<Command> {
-    if ui.ctx().egui_wants_keyboard_input() {
-        return Vec::new();
-    }
-    ui.input_mut(|i| {
-        let mut out = Vec::new();
-        let redo = egui::KeyboardShortcut::new(
-            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
-            egui::Key::Z,
-        );
-        let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, egui::Key::Z);
-        if i.consume_shortcut(&redo) {
-            out.push(Command::Edit(Edit::Redo));
-        } else if i.consume_shortcut(&undo) {
-            out.push(Command::Edit(Edit::Undo));
-        }
-        let plain: [(egui::Key, Command); 10] = [
-            (egui::Key::R, Command::Edit(Edit::Reset)),
-            (egui::Key::L, Command::Edit(Edit::Lecture(!state.lecture))),
-            (egui::Key::T, Command::ToggleTheme),
-            (egui::Key::F, Command::ToggleFullscreen),
-            (egui::Key::S, Command::SavePng),
-            (egui::Key::C, Command::CopyLink),
-            (egui::Key::N, Command::Next),
-            (egui::Key::P, Command::Previous),
-            (egui::Key::Space, Command::PlayPause),
-            (egui::Key::Escape, Command::CloseHelp),
-        ];
-        for (key, command) in plain {
-            if i.consume_key(egui::Modifiers::NONE, key) {
-                out.push(command);
-            }
-        }
-        let question = i
-            .events
-            .iter()
-            .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
-        if question || i.consume_key(egui::Modifiers::SHIFT, egui::Key::Questionmark) {
-            out.push(Command::ToggleHelp);
-        }
-        out
-    })
-}
 
 /// The menu bar: labs, undo/redo/reset, lecture mode, export, help, version.
 pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
     let mut out = Vec::new();
     ui.horizontal_wrapped(|ui| {
         ui.strong("rotlab");
-        let current = state.lab.map_or("none", LabKind::name);
+        let current = state.lab().map_or("none", LabKind::name);
         // from_label gives the menu its accessible name ("Lab", shown beside it).
         egui::ComboBox::from_label("Lab")
             .selected_text(current)
             .show_ui(ui, |ui| {
-                if ui.selectable_label(state.lab.is_none(), "none").clicked() {
+                if ui.selectable_label(state.lab().is_none(), "none").clicked() {
                     out.push(Command::Edit(Edit::Lab(None)));
                 }
                 for lab in LabKind::ALL {
                     if ui
-                        .selectable_label(state.lab == Some(lab), lab.name())
+                        .selectable_label(state.lab() == Some(lab), lab.name())
                         .clicked()
                     {
                         out.push(Command::Edit(Edit::Lab(Some(lab))));
@@ -115,9 +29,9 @@ pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
         ui.menu_button("Views", |ui| {
             ui.label("Show in the panel:");
             for view in PanelView::ALL {
-                let mut on = state.views.contains(view);
+                let mut on = state.views().contains(view);
                 if ui.checkbox(&mut on, view.name()).changed() {
-                    out.push(Command::Edit(Edit::Views(state.views.with(view, on))));
+                    out.push(Command::Edit(Edit::Views(state.views().with(view, on))));
                 }
             }
         })
@@ -154,7 +68,7 @@ pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
             "back to the identity rotation (R)",
             Command::Edit(Edit::Reset),
         );
-        let lecture = if state.lecture {
+        let lecture = if state.lecture() {
             "Lecture: on"
         } else {
             "Lecture: off"
@@ -164,7 +78,7 @@ pub fn top_bar(ui: &mut egui::Ui, state: &AppState) -> Vec<Command> {
             true,
             lecture,
             "large type and high contrast for a projector (L)",
-            Command::Edit(Edit::Lecture(!state.lecture)),
+            Command::ToggleLecture,
         );
         button(ui, true, "Theme", "light/dark (T)", Command::ToggleTheme);
         button(
@@ -206,9 +120,9 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
         .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
         .show(ctx, |ui| {
             egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
-                for (key, what) in SHORTCUTS {
-                    ui.monospace(key);
-                    ui.label(what);
+                for shortcut in SHORTCUTS {
+                    ui.monospace(shortcut.keys);
+                    ui.label(shortcut.what);
                     ui.end_row();
                 }
             });

@@ -24,21 +24,5 @@ pub fn save_png(image: &egui::ColorImage, name: &str) {
         .iter()
         .flat_map(egui::Color32::to_array)
         .collect();
-    #[cfg(target_arch = "wasm32")]
-    crate::web::download_png(w as u32, h as u32, &rgba, name);
-    #[cfg(not(target_arch = "wasm32"))]
-    match write_png(std::path::Path::new(name), w as u32, h as u32, &rgba) {
-        Ok(()) => log::info!("saved the scene as {name}"),
-        Err(e) => log::error!("could not save {name}: {e}"),
-    }
-}
-
-#[cfg(not(target_arch = "wasm32"))]
-fn write_png(path: &std::path::Path, w: u32, h: u32, rgba: &[u8]) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
-    encoder.set_color(png::ColorType::Rgba);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(rgba).map_err(|e| e.to_string())
+    crate::platform::save_png(w as u32, h as u32, &rgba, name);
 }

@@ -3,9 +3,11 @@
 
 pub mod app;
 pub mod chrome;
+pub mod command;
 pub mod export;
 pub mod fonts;
 pub mod labs;
+pub mod platform;
 pub mod scene;
 pub mod state;
 pub mod ui;

@@ -20,10 +20,10 @@ fn degrees(d: [f64; 3]) -> Rotation {
 #[test]
 fn lab_fragment_opens_and_closes_labs() {
     let mut harness = app("lab=interp");
-    assert_eq!(harness.state().state.lab, Some(LabKind::Interp));
+    assert_eq!(harness.state().state.lab(), Some(LabKind::Interp));
     assert!(harness.state_mut().set_fragment("lab=none").is_ok());
     settle(&mut harness);
-    assert_eq!(harness.state().state.lab, None);
+    assert_eq!(harness.state().state.lab(), None);
     assert!(harness.state_mut().set_fragment("lab=nope").is_err());
 }
 

@@ -14,7 +14,7 @@ mod common;
 use common::{app, label_number as number, label_text as text, settle};
 
 fn rotation(harness: &Harness<'_, RotlabApp>) -> Rotation {
-    harness.state().state.world_from_body
+    harness.state().state.world_from_body()
 }
 
 /// Selects keyframe `k` and shows it in the main panel; returns it.
@@ -149,7 +149,7 @@ fn xyz(d: [f64; 3]) -> Rotation {
 }
 
 fn convention(harness: &Harness<'_, RotlabApp>) -> EulerConvention {
-    harness.state().state.convention
+    harness.state().state.convention()
 }
 
 fn assert_step(harness: &Harness<'_, RotlabApp>, k: usize) {

@@ -28,7 +28,7 @@ fn app() -> Harness<'static, RotlabApp> {
 }
 
 fn wxyz(harness: &Harness<'_, RotlabApp>) -> [f64; 4] {
-    harness.state().state.world_from_body.wxyz()
+    harness.state().state.world_from_body().wxyz()
 }
 
 /// The number a slider or numeric field shows, found by its label.
@@ -169,7 +169,7 @@ fn panel_reflection_is_named_and_discarded() {
 fn panel_minus_q_keeps_the_matrix() {
     let mut harness = app_with(Some("euler=xyz,30,20,10"));
     let before = wxyz(&harness);
-    let matrix = harness.state().state.world_from_body.to_matrix();
+    let matrix = harness.state().state.world_from_body().to_matrix();
     let angles = [
         slider(&harness, "α"),
         slider(&harness, "β"),
@@ -183,7 +183,7 @@ fn panel_minus_q_keeps_the_matrix() {
         before.map(|c| -c),
         "−q stores the negated quaternion"
     );
-    assert_eq!(harness.state().state.world_from_body.to_matrix(), matrix);
+    assert_eq!(harness.state().state.world_from_body().to_matrix(), matrix);
     close(field(&harness, "w"), -before[0], 0.0, "w field flipped");
     close(
         field(&harness, "m12"),
@@ -213,12 +213,12 @@ fn panel_switching_convention_expresses_the_same_rotation_anew() {
         .get_by_label(&convention_choice_label(zyx))
         .click_accesskit();
     harness.run();
-    assert_eq!(harness.state().state.convention, zyx);
+    assert_eq!(harness.state().state.convention(), zyx);
     assert_eq!(wxyz(&harness), before, "the rotation does not change");
     let want = harness
         .state()
         .state
-        .world_from_body
+        .world_from_body()
         .to_euler(zyx)
         .angles
         .map(f64::to_degrees);
@@ -234,7 +234,7 @@ fn panel_switching_convention_expresses_the_same_rotation_anew() {
     // The extrinsic switch keeps the letters.
     harness.get_by_label("extrinsic").click_accesskit();
     harness.run();
-    assert_eq!(harness.state().state.convention.name(), "zyx");
+    assert_eq!(harness.state().state.convention().name(), "zyx");
     assert_eq!(wxyz(&harness), before);
 }
 
@@ -303,7 +303,7 @@ fn panel_beta_dragged_to_90_warns_and_the_sliders_do_not_jump() {
         harness
             .state()
             .state
-            .world_from_body
+            .world_from_body()
             .approx_eq(&want, 1e-12)
     );
 }
@@ -339,7 +339,13 @@ fn panel_radians_toggle() {
         [std::f64::consts::PI / 6.0, 0.0, 0.0],
     )
     .expect("finite");
-    assert!(harness.state().state.world_from_body.approx_eq(&want, 1e-6));
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body()
+            .approx_eq(&want, 1e-6)
+    );
     harness.get_by_label("degrees").click_accesskit();
     harness.run();
     close(slider(&harness, "α"), 30.0, 1e-4, "α back in degrees");
@@ -396,7 +402,7 @@ fn panel_axis_angle_and_rotation_vector_edit() {
         harness
             .state()
             .state
-            .world_from_body
+            .world_from_body()
             .approx_eq(&want, 1e-12),
         "{:?}",
         wxyz(&harness)
@@ -417,7 +423,7 @@ fn panel_axis_angle_and_rotation_vector_edit() {
         harness
             .state()
             .state
-            .world_from_body
+            .world_from_body()
             .approx_eq(&half_turn, 1e-12)
     );
     close(field(&harness, "angle"), 180.0, 1e-9, "angle follows");
@@ -472,7 +478,7 @@ fn panel_paste_box_reads_what_the_core_parses() {
     harness.run();
     harness.get_by_label("Apply pasted").click_accesskit();
     harness.run();
-    assert_eq!(harness.state().state.convention.name(), "ZYX");
+    assert_eq!(harness.state().state.convention().name(), "ZYX");
     let want = Rotation::from_euler(
         EulerConvention::parse("ZYX").expect("valid"),
         [30f64.to_radians(), 0.0, 0.0],
@@ -482,7 +488,7 @@ fn panel_paste_box_reads_what_the_core_parses() {
         harness
             .state()
             .state
-            .world_from_body
+            .world_from_body()
             .approx_eq(&want, 1e-12)
     );
 }
@@ -591,7 +597,7 @@ fn hidden_sections_are_laid_out_once_scrolled_into_view() {
     harness.get_by_label("angle").set_value_accesskit(30.0);
     harness.run();
     close(
-        harness.state().state.world_from_body.wxyz()[3],
+        harness.state().state.world_from_body().wxyz()[3],
         (15f64).to_radians().sin(),
         1e-15,
         "z",

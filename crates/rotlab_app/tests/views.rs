@@ -34,7 +34,7 @@ fn views_fragment_shows_only_the_chosen_views() {
     );
 
     // The Views menu (an Edit) turns the matrix back on; the fragment follows.
-    let views = harness.state().state.views.with(PanelView::Matrix, true);
+    let views = harness.state().state.views().with(PanelView::Matrix, true);
     harness.state_mut().state.apply(Edit::Views(views));
     harness.run_steps(4);
     assert!(harness.query_by_label("m11").is_some());
@@ -57,7 +57,7 @@ fn views_menu_checkboxes_hide_a_view() {
         .get_by_role_and_label(Role::CheckBox, "matrix")
         .click();
     harness.run_steps(4);
-    assert!(!harness.state().state.views.contains(PanelView::Matrix));
+    assert!(!harness.state().state.views().contains(PanelView::Matrix));
     assert!(
         harness
             .state()

@@ -46,6 +46,9 @@ pub struct FragmentSpec {
     pub rotation: Option<Rotation>,
     /// The convention given by `conv=`, or else by `euler=`.
     pub convention: Option<EulerConvention>,
+    /// The convention and the angles (degrees, exactly as written) that `euler=` gave: a view
+    /// can show the user's own angles rather than ones derived again from the rotation.
+    pub euler: Option<(EulerConvention, [f64; 3])>,
     /// Every other `key=value` pair, percent-decoded, in order.
     pub other: Vec<(String, String)>,
 }
@@ -119,9 +122,10 @@ pub fn parse_fragment(s: &str) -> Result<FragmentSpec, TextError> {
         Some(v) => Some(parse_convention(v).map_err(|e| e.in_key("conv"))?),
         None => None,
     };
-    let (rotation, euler_conv) = raw.rotation()?;
+    let (rotation, euler) = raw.rotation()?;
     spec.rotation = rotation;
-    spec.convention = conv.or(euler_conv);
+    spec.convention = conv.or(euler.map(|(c, _)| c));
+    spec.euler = euler;
     Ok(spec)
 }
 
@@ -161,8 +165,11 @@ impl RawFragment {
         }
     }
 
-    /// The rotation (at most one is present), and the convention `euler=` named.
-    fn rotation(&self) -> Result<(Option<Rotation>, Option<EulerConvention>), TextError> {
+    /// The rotation (at most one is present), and the convention and angles `euler=` gave.
+    #[expect(clippy::type_complexity, reason = "a private pair of optional results")]
+    fn rotation(
+        &self,
+    ) -> Result<(Option<Rotation>, Option<(EulerConvention, [f64; 3])>), TextError> {
         if let Some(v) = &self.q {
             return Ok((Some(quaternion_value(v).map_err(|e| e.in_key("q"))?), None));
         }
@@ -170,8 +177,8 @@ impl RawFragment {
             return Ok((Some(matrix_value(v).map_err(|e| e.in_key("m"))?), None));
         }
         if let Some(v) = &self.euler {
-            let (r, conv) = euler_value(v).map_err(|e| e.in_key("euler"))?;
-            return Ok((Some(r), Some(conv)));
+            let (r, conv, degrees) = euler_value(v).map_err(|e| e.in_key("euler"))?;
+            return Ok((Some(r), Some((conv, degrees))));
         }
         if let (Some(axis), Some(angle)) = (&self.axis, &self.angle) {
             let axis = exactly::<3>(&comma_numbers(axis).map_err(|e| e.in_key("axis"))?)
@@ -194,7 +201,7 @@ fn matrix_value(v: &str) -> Result<Rotation, TextError> {
     rotation_from_rows(exactly::<9>(&comma_numbers(v)?)?)
 }
 
-fn euler_value(v: &str) -> Result<(Rotation, EulerConvention), TextError> {
+fn euler_value(v: &str) -> Result<(Rotation, EulerConvention, [f64; 3]), TextError> {
     let (name, rest) = v.split_once(',').unwrap_or((v, ""));
     let conv = parse_convention(name)?;
     let angles = comma_numbers(rest)?;
@@ -204,9 +211,10 @@ fn euler_value(v: &str) -> Result<(Rotation, EulerConvention), TextError> {
             angles.len()
         )));
     }
-    let radians = [angles[0], angles[1], angles[2]].map(f64::to_radians);
-    let r = Rotation::from_euler(conv, radians).map_err(|e| TextError::new(e.to_string()))?;
-    Ok((r, conv))
+    let degrees = [angles[0], angles[1], angles[2]];
+    let r = Rotation::from_euler(conv, degrees.map(f64::to_radians))
+        .map_err(|e| TextError::new(e.to_string()))?;
+    Ok((r, conv, degrees))
 }
 
 fn parse_convention(name: &str) -> Result<EulerConvention, TextError> {

@@ -30,7 +30,7 @@ fn q_text(q: DQuat) -> String {
 
 impl ApplyLab {
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let r = state.world_from_body;
+        let r = state.world_from_body();
         ui.heading("Apply a rotation to a vector");
         ui.label("T is the main rotation (edit it in the left panel). Drag the numbers of v:");
         ui.horizontal(|ui| {
@@ -98,7 +98,7 @@ impl ApplyLab {
         let desc = SceneDesc {
             show_gimbal: false,
             probe: Some(self.v),
-            ..SceneDesc::new(state.world_from_body, state.convention)
+            ..SceneDesc::new(state.world_from_body(), state.convention())
         };
         let rect = ui.available_rect_before_wrap();
         common::view(

@@ -43,8 +43,8 @@ fn stepped(first: &Rotation, second: &Rotation, time: f64) -> Rotation {
 
 impl ComposeLab {
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let conv = state.convention;
-        let current = state.world_from_body;
+        let conv = state.convention();
+        let current = state.world_from_body();
         let mut edit = None;
         ui.heading("Order matters");
         ui.monospace("S∘T means first T, then S (matrix N·M). In 3D, S∘T and T∘S differ.");
@@ -127,7 +127,7 @@ impl ComposeLab {
             let desc = SceneDesc {
                 show_gimbal: false,
                 show_ghost: true,
-                ..SceneDesc::new(now, state.convention)
+                ..SceneDesc::new(now, state.convention())
             };
             let overlay = common::view(ui, title, rect, camera, &desc, title, color);
             let path: Vec<DVec3> = (0..=2 * SAMPLES)

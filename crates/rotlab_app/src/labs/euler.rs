@@ -101,7 +101,7 @@ impl EulerLab {
     }
 
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let conv = state.convention;
+        let conv = state.convention();
         let mut edit = None;
         ui.heading("Intrinsic vs extrinsic");
         ui.label(format!(
@@ -112,7 +112,7 @@ impl EulerLab {
         common::euler_sliders(ui, "angle", conv, &mut self.degrees);
         ui.horizontal(|ui| {
             if ui.button("use the current rotation").clicked() {
-                self.degrees = common::to_degrees(&state.world_from_body, conv);
+                self.degrees = common::to_degrees(&state.world_from_body(), conv);
             }
             if ui.button("show the end in the panel").clicked() {
                 edit = Some(common::from_degrees(conv, self.degrees));
@@ -171,7 +171,7 @@ impl EulerLab {
 
     pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
         self.player.advance(ui);
-        let conv = state.convention;
+        let conv = state.convention();
         let time = self.player.t;
         let fs = factors(conv);
         let step = [1.0, 2.0].iter().filter(|&&k| time >= k).count();

@@ -77,7 +77,7 @@ impl InferLab {
     }
 
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let conv = state.convention;
+        let conv = state.convention();
         let mut edit = None;
         ui.heading("Infer a rotation from vectors");
         ui.label("Pairs (before b_i, after a_i); the core's align_vectors finds the R minimising");
@@ -88,7 +88,7 @@ impl InferLab {
             "truth",
             conv,
             &mut self.truth,
-            &state.world_from_body,
+            &state.world_from_body(),
         ));
         ui.separator();
         ui.horizontal(|ui| {
@@ -185,7 +185,7 @@ impl InferLab {
         let desc = SceneDesc {
             show_gimbal: false,
             show_axis_angle: false,
-            ..SceneDesc::new(shown.unwrap_or(Rotation::IDENTITY), state.convention)
+            ..SceneDesc::new(shown.unwrap_or(Rotation::IDENTITY), state.convention())
         };
         let title = match (&fit, pairs.len()) {
             (None, _) => "no rotation fits (see the message)".to_owned(),

@@ -132,8 +132,8 @@ impl InterpLab {
     }
 
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let conv = state.convention;
-        let current = state.world_from_body;
+        let conv = state.convention();
+        let current = state.world_from_body();
         let mut edit = None;
         ui.heading("Interpolation");
         ui.label("From A (t = 0) to B (t = 1) four ways: the views show the body and the path of its nose.");
@@ -238,7 +238,7 @@ impl InterpLab {
 
     pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
         self.player.advance(ui);
-        let conv = state.convention;
+        let conv = state.convention();
         let t = self.player.t;
         let full = ui.available_rect_before_wrap();
         let (views, plot) = common::split_rows(full, 0.72);

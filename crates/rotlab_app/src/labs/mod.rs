@@ -18,7 +18,7 @@ mod plane;
 mod spline;
 mod tour;
 
-use crate::chrome::Command;
+use crate::command::Command;
 use crate::scene::OrbitCamera;
 use crate::state::{AppState, Edit, LabKind};
 
@@ -51,7 +51,7 @@ impl Labs {
             LabKind::TwoD => self.plane.controls(ui),
             LabKind::Spline => self.spline.controls(ui, state),
             LabKind::Tour => {
-                let edit = self.tour.controls(ui, state);
+                let edit = self.tour.controls(ui);
                 // The step's lab view plays with its own clock: its controls are here.
                 if let tour::TourView::Lab(inner) = self.tour.view()
                     && let Some(player) = self.player_mut(inner)
@@ -90,6 +90,12 @@ impl Labs {
             }
         }
         true
+    }
+
+    /// The edit a lab makes when it is opened: the tour sets its current step.
+    #[must_use]
+    pub fn opened(&self, lab: LabKind) -> Option<Edit> {
+        (lab == LabKind::Tour).then(|| self.tour.preset())
     }
 
     /// Carries out a lab key (N, P, Space) in the open `lab`: next/previous step or keyframe,
@@ -144,7 +150,7 @@ impl Labs {
         self.playing(*lab)
     }
 
-    /// Whether `lab`'s clock runs (in the tour: the step's lab, or a preset being applied).
+    /// Whether `lab`'s clock runs (in the tour: the step's lab's).
     fn playing(&self, lab: LabKind) -> bool {
         match lab {
             LabKind::Interp => self.interp.player.playing,
@@ -152,11 +158,8 @@ impl Labs {
             LabKind::Euler => self.euler.player.playing,
             LabKind::TwoD => self.plane.player.playing,
             LabKind::Spline => self.spline.player.playing,
-            LabKind::Tour => {
-                self.tour.applying()
-                    || matches!(self.tour.view(),
-                        tour::TourView::Lab(inner) if inner != LabKind::Tour && self.playing(inner))
-            }
+            LabKind::Tour => matches!(self.tour.view(),
+                tour::TourView::Lab(inner) if inner != LabKind::Tour && self.playing(inner)),
             LabKind::Apply | LabKind::Infer => false,
         }
     }

@@ -111,8 +111,8 @@ impl SplineLab {
     }
 
     pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let conv = state.convention;
-        let current = state.world_from_body;
+        let conv = state.convention();
+        let current = state.world_from_body();
         let mut edit = None;
         ui.heading("Keyframes");
         ui.label(
@@ -226,7 +226,7 @@ impl SplineLab {
             show_gimbal: false,
             show_axis_angle: false,
             show_ghost: false,
-            ..SceneDesc::new(now, state.convention)
+            ..SceneDesc::new(now, state.convention())
         };
         let title = format!(
             "spline(t), t = {t:.2}: key {i} to key {} (h = {h:.2})",

@@ -2,17 +2,13 @@
 //! the plane, Euler angles and gimbal lock, intrinsic vs extrinsic, order matters, quaternions and
 //! the double cover, applying a rotation, interpolation, keyframes and inference.
 //!
-//! Each step sets the main rotation and convention (through [`Edit`]s, so undo works) and either
-//! lets the ordinary scene show it or opens another lab's view inside the tour.
+//! Each step sets the main rotation and convention with one [`Preset`] (one edit, one undo entry,
+//! applied in the frame the step is chosen) and either lets the ordinary scene show it or opens
+//! another lab's view inside the tour. Steps given by Euler angles show exactly those angles.
 
 use rotlab_core::{Axis, DMat3, DVec3, EulerConvention, Rotation};
 
-use super::common;
-use crate::state::{AppState, Edit, LabKind};
-
-/// Frames a preset keeps being re-sent until the state shows it (an edit of the main panel in
-/// the same frame wins over the lab's).
-const PRESET_FRAMES: u32 = 30;
+use crate::state::{Edit, GivenEuler, LabKind, Preset, Target};
 
 /// What the central area shows during a step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,28 +28,36 @@ struct Step {
     formula: &'static str,
     /// The Euler convention, as `SciPy` names it.
     convention: &'static str,
-    rotation: fn() -> Rotation,
+    rotation: fn() -> Target,
     view: TourView,
 }
 
-fn degrees_xyz(d: [f64; 3]) -> Rotation {
-    common::from_degrees(EulerConvention::NOTES_XYZ, d)
+/// Angles in the notes' x-y-z convention, shown as given.
+fn degrees_xyz(degrees: [f64; 3]) -> Target {
+    Target::Euler(GivenEuler {
+        convention: EulerConvention::NOTES_XYZ,
+        degrees,
+    })
 }
 
-fn axis_degrees(axis: DVec3, degrees: f64) -> Rotation {
-    Rotation::from_axis_angle(axis, degrees.to_radians()).unwrap_or(Rotation::IDENTITY)
+fn axis_degrees(axis: DVec3, degrees: f64) -> Target {
+    Target::Rotation(
+        Rotation::from_axis_angle(axis, degrees.to_radians()).unwrap_or(Rotation::IDENTITY),
+    )
 }
 
 /// The notes' example of a 3×3 special orthogonal matrix (section 3), rows as printed.
-fn notes_matrix() -> Rotation {
+fn notes_matrix() -> Target {
     let s = 3.0_f64.sqrt();
     let rows = [
         [0.5, -s / 2.0, 0.0],
         [0.75, s / 4.0, -0.5],
         [s / 4.0, 0.25, s / 2.0],
     ];
-    Rotation::from_matrix(DMat3::from_cols_array_2d(&rows).transpose())
-        .unwrap_or(Rotation::IDENTITY)
+    Target::Rotation(
+        Rotation::from_matrix(DMat3::from_cols_array_2d(&rows).transpose())
+            .unwrap_or(Rotation::IDENTITY),
+    )
 }
 
 const STEPS: [Step; 13] = [
@@ -86,7 +90,7 @@ const STEPS: [Step; 13] = [
                play.",
         formula: "e^(iφ) e^(iθ) = e^(i(φ+θ))",
         convention: "xyz",
-        rotation: || Rotation::elementary(Axis::Z, 30.0_f64.to_radians()),
+        rotation: || Target::Rotation(Rotation::elementary(Axis::Z, 30.0_f64.to_radians())),
         view: TourView::Lab(LabKind::TwoD),
     },
     Step {
@@ -120,8 +124,9 @@ const STEPS: [Step; 13] = [
         formula: "ZYX(a, b, c) = xyz(c, b, a) = Rz(a)·Ry(b)·Rx(c)",
         convention: "ZYX",
         rotation: || {
-            EulerConvention::parse("ZYX").map_or(Rotation::IDENTITY, |c| {
-                common::from_degrees(c, [40.0, 35.0, 60.0])
+            Target::Euler(GivenEuler {
+                convention: EulerConvention::parse("ZYX").unwrap_or(EulerConvention::NOTES_XYZ),
+                degrees: [40.0, 35.0, 60.0],
             })
         },
         view: TourView::Lab(LabKind::Euler),
@@ -136,7 +141,9 @@ const STEPS: [Step; 13] = [
         convention: "xyz",
         rotation: || {
             let quarter = std::f64::consts::FRAC_PI_2;
-            Rotation::elementary(Axis::Z, quarter) * Rotation::elementary(Axis::X, quarter)
+            Target::Rotation(
+                Rotation::elementary(Axis::Z, quarter) * Rotation::elementary(Axis::X, quarter),
+            )
         },
         view: TourView::Lab(LabKind::Compose),
     },
@@ -190,7 +197,7 @@ const STEPS: [Step; 13] = [
                keys.",
         formula: "",
         convention: "xyz",
-        rotation: || Rotation::IDENTITY,
+        rotation: || Target::Rotation(Rotation::IDENTITY),
         view: TourView::Lab(LabKind::Spline),
     },
     Step {
@@ -206,29 +213,10 @@ const STEPS: [Step; 13] = [
     },
 ];
 
-/// The tour's state: the step shown and whether its preset is still being applied.
-#[derive(Debug)]
+/// The tour's state: the step shown.
+#[derive(Debug, Default)]
 pub struct TourLab {
     step: usize,
-    /// Frames left to apply the current step's preset (`None`: applied, or given up).
-    pending: Option<u32>,
-}
-
-impl Default for TourLab {
-    fn default() -> Self {
-        // Opening the tour applies step 1.
-        Self {
-            step: 0,
-            pending: Some(PRESET_FRAMES),
-        }
-    }
-}
-
-/// Whether two rotations have the same quaternion, sign included (the double-cover step stores
-/// a particular sign).
-fn same_quat(a: &Rotation, b: &Rotation) -> bool {
-    let (p, q) = (a.wxyz(), b.wxyz());
-    p.iter().zip(q).all(|(x, y)| (x - y).abs() <= 1e-12)
 }
 
 impl TourLab {
@@ -238,28 +226,32 @@ impl TourLab {
         STEPS.get(self.step).map_or(TourView::Scene, |s| s.view)
     }
 
-    /// Whether a preset is still being applied (the app should keep drawing frames).
+    /// The current step's rotation and convention, as one edit.
     #[must_use]
-    pub fn applying(&self) -> bool {
-        self.pending.is_some()
-    }
-
-    fn preset(&self) -> (EulerConvention, Rotation) {
-        STEPS
-            .get(self.step)
-            .map_or((EulerConvention::NOTES_XYZ, Rotation::IDENTITY), |s| {
+    pub fn preset(&self) -> Edit {
+        let (convention, rotation) = STEPS.get(self.step).map_or(
+            (
+                EulerConvention::NOTES_XYZ,
+                Target::Rotation(Rotation::IDENTITY),
+            ),
+            |s| {
                 (
                     EulerConvention::parse(s.convention).unwrap_or(EulerConvention::NOTES_XYZ),
                     (s.rotation)(),
                 )
-            })
+            },
+        );
+        Edit::Preset(Preset {
+            rotation: Some(rotation),
+            convention: Some(convention),
+            lab: None,
+        })
     }
 
-    /// Goes to step `k` (clamped) and starts applying its preset; returns the first edit.
+    /// Goes to step `k` (clamped); returns its preset.
     pub fn go(&mut self, k: usize) -> Edit {
         self.step = k.min(STEPS.len() - 1);
-        self.pending = Some(PRESET_FRAMES);
-        Edit::Convention(self.preset().0)
+        self.preset()
     }
 
     /// The next (or previous) step, as N and P do.
@@ -272,27 +264,8 @@ impl TourLab {
         self.go(k)
     }
 
-    /// The edit that brings the state closer to the current preset, while one is pending.
-    fn apply_preset(&mut self, state: &AppState) -> Option<Edit> {
-        let left = self.pending?;
-        if left == 0 {
-            self.pending = None;
-            return None;
-        }
-        self.pending = Some(left - 1);
-        let (convention, rotation) = self.preset();
-        if state.convention != convention {
-            return Some(Edit::Convention(convention));
-        }
-        if !same_quat(&state.world_from_body, &rotation) {
-            return Some(Edit::Rotation(rotation));
-        }
-        self.pending = None;
-        None
-    }
-
-    pub fn controls(&mut self, ui: &mut egui::Ui, state: &AppState) -> Option<Edit> {
-        let mut edit = self.apply_preset(state);
+    pub fn controls(&mut self, ui: &mut egui::Ui) -> Option<Edit> {
+        let mut edit = None;
         let n = STEPS.len();
         ui.heading("Tour");
         ui.horizontal(|ui| {

@@ -1,36 +1,102 @@
 //! The one source of truth: the rotation being studied and the convention it is shown in.
 //!
-//! Every view is derived from [`AppState`] each frame. Panels return an [`Edit`]; the app applies
-//! edits in one place ([`AppState::apply`]), so undo, the URL fragment and the JS API all see the
-//! same changes.
+//! Every view is derived from [`AppState`] each frame. Views push [`Edit`]s into one ordered
+//! queue per frame ([`Edits`]); the app applies all of them, in order, in one place
+//! ([`AppState::apply`]), so undo, the URL fragment and the JS API all see the same changes.
+//!
+//! Undo works per gesture: edits that carry the same [`Gesture`], one after another, are one undo
+//! entry (a slider drag, a typed field until Enter or blur). A [`Preset`] sets the rotation, the
+//! convention and the lab at once: one edit, one undo entry.
 
+mod history;
 mod options;
 mod snapshot;
 
+pub use history::Gesture;
 pub use options::{EmbedMode, LabKind, PanelView, PanelViews};
 pub use snapshot::Snapshot;
 
 use rotlab_core::text::{self, FragmentSpec};
 use rotlab_core::{EulerConvention, Rotation};
 
+use history::{Entry, History};
+
 /// How close (radians) the middle Euler angle may come to gimbal lock before the UI warns.
 pub const GIMBAL_WARNING: f64 = 1.0_f64.to_radians();
 
-/// How many rotation edits undo remembers.
-const UNDO_DEPTH: usize = 256;
+/// Euler angles a user gave (degrees, angle i belongs to letter i of `convention`). The panel and
+/// `rotlab.state()` show them, not freshly derived ones, for as long as the rotation is the one
+/// they made: at gimbal lock many angle triples give one rotation, and the user's own stays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GivenEuler {
+    /// The convention the angles are in.
+    pub convention: EulerConvention,
+    /// The angles in degrees, as given.
+    pub degrees: [f64; 3],
+}
 
-/// A change to the state, produced by a view or the JS API and applied by [`AppState::apply`].
+impl GivenEuler {
+    /// The rotation these angles make, if they are finite.
+    #[must_use]
+    pub fn rotation(&self) -> Option<Rotation> {
+        Rotation::from_euler(self.convention, self.degrees.map(f64::to_radians)).ok()
+    }
+
+    /// Whether every angle lies in its convention's range (the ranges `to_euler` returns), so the
+    /// sliders can show it as it is.
+    fn in_range(&self) -> bool {
+        self.degrees.iter().enumerate().all(|(i, &d)| {
+            let (lo, hi) = match (i, self.convention.is_proper()) {
+                (1, false) => (-90.0, 90.0),
+                (1, true) => (0.0, 180.0),
+                _ => (-180.0, 180.0),
+            };
+            (lo..=hi).contains(&d)
+        })
+    }
+}
+
+/// Where a preset's rotation comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Target {
+    /// A rotation (the shown Euler angles are derived from it).
+    Rotation(Rotation),
+    /// Euler angles a user gave: the rotation they make, shown with these angles.
+    Euler(GivenEuler),
+}
+
+/// A whole setting at once — a tour step, a lab's "show …", a paste that carries a convention, a
+/// URL fragment, `rotlab.set`: one edit, one undo entry, one change event.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Preset {
+    /// The new rotation, if it changes.
+    pub rotation: Option<Target>,
+    /// The new convention, if it changes.
+    pub convention: Option<EulerConvention>,
+    /// The new lab (`Some(None)` closes it), if it changes.
+    pub lab: Option<Option<LabKind>>,
+}
+
+/// A change to the state, produced by a view, a key, a lab or the JS API and applied by
+/// [`AppState::apply`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Edit {
-    /// Replace the rotation (undoable).
+    /// Replace the rotation: one undo entry of its own.
     Rotation(Rotation),
+    /// Set the rotation made by Euler angles the user gave, and show those angles: one undo entry.
+    Euler(GivenEuler),
+    /// One step of a gesture (a drag, a typed entry): the steps of one gesture, in a row, are one
+    /// undo entry, while every step still changes the rotation at once.
+    Gesture(Gesture, Target),
+    /// Rotation, convention and lab at once (undoable as one).
+    Preset(Preset),
     /// Show the rotation in another Euler convention (the rotation itself does not change).
     Convention(EulerConvention),
     /// Back to the identity rotation (undoable).
     Reset,
-    /// Undo the last rotation edit.
+    /// Undo the last rotation edit or gesture.
     Undo,
-    /// Redo the last undone rotation edit.
+    /// Redo the last undone rotation edit or gesture.
     Redo,
     /// Open an experiment (or close it with `None`).
     Lab(Option<LabKind>),
@@ -38,25 +104,53 @@ pub enum Edit {
     Lecture(bool),
     /// Which views the panel shows (a lecturer's minimal panel).
     Views(PanelViews),
+    /// Embedded in another page (`&embed=…`), or not.
+    Embed(Option<EmbedMode>),
 }
 
-/// The application state that is persisted, shared in the URL and exposed to JS.
+/// The edits of one frame, in the order they were made. Views push; the app applies them all.
+#[derive(Clone, Debug, Default)]
+pub struct Edits(Vec<Edit>);
+
+impl Edits {
+    /// Adds an edit after the ones already made this frame.
+    pub fn push(&mut self, edit: Edit) {
+        self.0.push(edit);
+    }
+
+    /// Adds an edit, if there is one.
+    pub fn extend(&mut self, edit: impl IntoIterator<Item = Edit>) {
+        self.0.extend(edit);
+    }
+
+    /// Whether nothing was edited.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The edits in the order they were made, emptying the queue.
+    pub fn take(&mut self) -> Vec<Edit> {
+        std::mem::take(&mut self.0)
+    }
+}
+
+/// The application state that is persisted, shared in the URL and exposed to JS. Its fields are
+/// private: everything changes through [`AppState::apply`].
 #[derive(Clone, Debug)]
 pub struct AppState {
     /// The body's orientation: an active rotation taking body coordinates to world coordinates.
-    pub world_from_body: Rotation,
+    world_from_body: Rotation,
     /// The Euler convention the panel and the gimbal use.
-    pub convention: EulerConvention,
-    /// The open experiment, if any (`&lab=NAME`).
-    pub lab: Option<LabKind>,
-    /// Lecture mode (`&lecture=1`).
-    pub lecture: bool,
-    /// Embedded in another page (`&embed=…`): scene only, or scene and one view.
-    pub embed: Option<EmbedMode>,
-    /// The views the panel shows (`&views=…`; all by default).
-    pub views: PanelViews,
-    undo: Vec<Rotation>,
-    redo: Vec<Rotation>,
+    convention: EulerConvention,
+    /// The Euler angles that made `world_from_body`, when a user gave them (cleared by any other
+    /// change of the rotation).
+    given: Option<GivenEuler>,
+    lab: Option<LabKind>,
+    lecture: bool,
+    embed: Option<EmbedMode>,
+    views: PanelViews,
+    history: History,
 }
 
 impl Default for AppState {
@@ -64,99 +158,220 @@ impl Default for AppState {
         Self {
             world_from_body: Rotation::IDENTITY,
             convention: EulerConvention::NOTES_XYZ,
+            given: None,
             lab: None,
             lecture: false,
             embed: None,
             views: PanelViews::ALL,
-            undo: Vec::new(),
-            redo: Vec::new(),
+            history: History::default(),
         }
     }
 }
 
 impl AppState {
+    /// The body's orientation: an active rotation taking body coordinates to world coordinates.
+    #[must_use]
+    pub fn world_from_body(&self) -> Rotation {
+        self.world_from_body
+    }
+
+    /// The Euler convention the panel and the gimbal use.
+    #[must_use]
+    pub fn convention(&self) -> EulerConvention {
+        self.convention
+    }
+
+    /// The open experiment, if any (`&lab=NAME`).
+    #[must_use]
+    pub fn lab(&self) -> Option<LabKind> {
+        self.lab
+    }
+
+    /// Lecture mode (`&lecture=1`).
+    #[must_use]
+    pub fn lecture(&self) -> bool {
+        self.lecture
+    }
+
+    /// Embedded in another page (`&embed=…`): scene only, or scene and one view.
+    #[must_use]
+    pub fn embed(&self) -> Option<EmbedMode> {
+        self.embed
+    }
+
+    /// The views the panel shows (`&views=…`; all by default).
+    #[must_use]
+    pub fn views(&self) -> PanelViews {
+        self.views
+    }
+
+    /// The Euler angles (degrees, in [`Self::convention`]) the panel shows and `rotlab.state()`
+    /// reports: the ones a user gave, while they still make the rotation and lie in the
+    /// convention's ranges; else the ones derived from the rotation.
+    #[must_use]
+    pub fn euler_degrees(&self) -> [f64; 3] {
+        self.given_in_convention().map_or_else(
+            || {
+                self.world_from_body
+                    .to_euler(self.convention)
+                    .angles
+                    .map(f64::to_degrees)
+            },
+            |g| g.degrees,
+        )
+    }
+
+    fn given_in_convention(&self) -> Option<GivenEuler> {
+        self.given
+            .filter(|g| g.convention == self.convention && g.in_range())
+    }
+
     /// Applies one edit.
     pub fn apply(&mut self, edit: Edit) {
+        if !matches!(edit, Edit::Gesture(..)) {
+            self.history.close();
+        }
         match edit {
-            Edit::Rotation(r) => self.set_rotation(r),
+            Edit::Rotation(r) => self.set(Target::Rotation(r), None, None),
+            Edit::Euler(given) => self.set(Target::Euler(given), None, None),
+            Edit::Gesture(gesture, target) => self.set(target, None, Some(gesture)),
+            Edit::Preset(preset) => {
+                if let Some(target) = preset.rotation {
+                    self.set(target, preset.convention, None);
+                } else if let Some(c) = preset.convention {
+                    self.convention = c;
+                }
+                if let Some(lab) = preset.lab {
+                    self.lab = lab;
+                }
+            }
             Edit::Convention(c) => self.convention = c,
-            Edit::Reset => self.set_rotation(Rotation::IDENTITY),
+            Edit::Reset => self.set(Target::Rotation(Rotation::IDENTITY), None, None),
             Edit::Undo => {
-                if let Some(previous) = self.undo.pop() {
-                    self.redo.push(self.world_from_body);
-                    self.world_from_body = previous;
+                let now = (self.world_from_body, self.given, self.convention);
+                if let Some(back) = self.history.undo(|back| entry(now, back)) {
+                    self.restore(back);
                 }
             }
             Edit::Redo => {
-                if let Some(next) = self.redo.pop() {
-                    self.undo.push(self.world_from_body);
-                    self.world_from_body = next;
+                let now = (self.world_from_body, self.given, self.convention);
+                if let Some(forward) = self.history.redo(|forward| entry(now, forward)) {
+                    self.restore(forward);
                 }
             }
             Edit::Lab(lab) => self.lab = lab,
             Edit::Lecture(on) => self.lecture = on,
             Edit::Views(views) => self.views = views,
+            Edit::Embed(embed) => self.embed = embed,
         }
     }
 
-    fn set_rotation(&mut self, r: Rotation) {
-        if r.wxyz() == self.world_from_body.wxyz() {
+    /// Sets the rotation (and the convention), recording the state before for undo. Angles that
+    /// are not finite change nothing (views check them before they push).
+    fn set(
+        &mut self,
+        target: Target,
+        convention: Option<EulerConvention>,
+        gesture: Option<Gesture>,
+    ) {
+        let (rotation, given) = match target {
+            Target::Rotation(r) => (r, None),
+            Target::Euler(g) => match g.rotation() {
+                Some(r) => (r, Some(g)),
+                None => return,
+            },
+        };
+        let convention = convention.filter(|&c| c != self.convention);
+        if rotation.wxyz() == self.world_from_body.wxyz()
+            && given == self.given
+            && convention.is_none()
+        {
             return;
         }
-        if self.undo.len() == UNDO_DEPTH {
-            self.undo.remove(0);
+        self.history.record(
+            Entry {
+                rotation: self.world_from_body,
+                given: self.given,
+                convention: convention.map(|_| self.convention),
+            },
+            gesture,
+        );
+        self.world_from_body = rotation;
+        self.given = given;
+        if let Some(c) = convention {
+            self.convention = c;
         }
-        self.undo.push(self.world_from_body);
-        self.redo.clear();
-        self.world_from_body = r;
+    }
+
+    fn restore(&mut self, entry: Entry) {
+        self.world_from_body = entry.rotation;
+        self.given = entry.given;
+        if let Some(c) = entry.convention {
+            self.convention = c;
+        }
     }
 
     /// Whether [`Edit::Undo`] would change anything.
     #[must_use]
     pub fn can_undo(&self) -> bool {
-        !self.undo.is_empty()
+        self.history.can_undo()
     }
 
     /// Whether [`Edit::Redo`] would change anything.
     #[must_use]
     pub fn can_redo(&self) -> bool {
-        !self.redo.is_empty()
+        self.history.can_redo()
     }
 
-    /// Applies a URL fragment (`q=…`, `m=…`, `euler=SEQ,a,b,c`, `axis=…&angle=…`, `conv=SEQ`,
-    /// `lab=NAME`, `lecture=0|1`, `embed=…`; a leading `#` is allowed). Everything is checked
-    /// before anything is applied, so the state is unchanged if any part is wrong.
+    /// Reads a URL fragment (`q=…`, `m=…`, `euler=SEQ,a,b,c`, `axis=…&angle=…`, `conv=SEQ`,
+    /// `lab=NAME`, `lecture=0|1`, `views=…`, `embed=…`; a leading `#` is allowed) into the edits
+    /// that carry it out: one [`Preset`] for the rotation, convention and lab, then the
+    /// presentation keys. Everything is checked first, so a wrong fragment gives no edits.
+    ///
+    /// # Errors
+    /// A human-readable message saying what is wrong with the fragment.
+    pub fn fragment_edits(fragment: &str) -> Result<Vec<Edit>, String> {
+        let FragmentSpec {
+            rotation,
+            convention,
+            euler,
+            other,
+        } = text::parse_fragment(fragment).map_err(|e| e.to_string())?;
+        let options = options::FragmentOptions::parse(&other)?;
+        let target = match (euler, rotation) {
+            (Some((convention, degrees)), _) => Some(Target::Euler(GivenEuler {
+                convention,
+                degrees,
+            })),
+            (None, Some(r)) => Some(Target::Rotation(r)),
+            (None, None) => None,
+        };
+        let mut edits = Vec::new();
+        let preset = Preset {
+            rotation: target,
+            convention,
+            lab: options.lab.map(|lab| lab.0),
+        };
+        if preset != Preset::default() {
+            edits.push(Edit::Preset(preset));
+        }
+        edits.extend(options.lecture.map(Edit::Lecture));
+        edits.extend(options.views.map(Edit::Views));
+        edits.extend(options.embed.map(|e| Edit::Embed(e.0)));
+        Ok(edits)
+    }
+
+    /// Applies a URL fragment (see [`Self::fragment_edits`]); the state is unchanged if any part
+    /// of it is wrong.
     ///
     /// # Errors
     /// A human-readable message saying what is wrong with the fragment.
     pub fn apply_fragment(&mut self, fragment: &str) -> Result<(), String> {
-        let FragmentSpec {
-            rotation,
-            convention,
-            other,
-        } = text::parse_fragment(fragment).map_err(|e| e.to_string())?;
-        let options = options::FragmentOptions::parse(&other)?;
-        if let Some(lab) = options.lab {
-            self.apply(Edit::Lab(lab.0));
-        }
-        if let Some(on) = options.lecture {
-            self.apply(Edit::Lecture(on));
-        }
-        if let Some(views) = options.views {
-            self.apply(Edit::Views(views));
-        }
-        if let Some(embed) = options.embed {
-            self.embed = embed.0;
-        }
-        if let Some(c) = convention {
-            self.apply(Edit::Convention(c));
-        }
-        if let Some(r) = rotation {
-            self.apply(Edit::Rotation(r));
+        for edit in Self::fragment_edits(fragment)? {
+            self.apply(edit);
         }
         Ok(())
     }
-
     /// The URL fragment (without `#`) that reproduces this state exactly.
     #[must_use]
     pub fn fragment(&self) -> String {
@@ -184,7 +399,19 @@ impl AppState {
     /// Every view of the rotation, derived now.
     #[must_use]
     pub fn snapshot(&self) -> Snapshot {
-        Snapshot::of(self.world_from_body, self.convention)
+        let mut snapshot = Snapshot::of(self.world_from_body, self.convention);
+        snapshot.euler_degrees = self.euler_degrees();
+        snapshot
+    }
+}
+
+/// The undo entry that takes the state back to `now` = (rotation, given angles, convention), the
+/// convention included when `other` (the entry being restored) carries one.
+fn entry(now: (Rotation, Option<GivenEuler>, EulerConvention), other: &Entry) -> Entry {
+    Entry {
+        rotation: now.0,
+        given: now.1,
+        convention: other.convention.map(|_| now.2),
     }
 }
 
@@ -196,7 +423,7 @@ mod tests {
     fn bad_fragment_keeps_state() {
         let mut s = AppState::default();
         s.apply_fragment("euler=xyz,30,0,0").expect("valid");
-        let before = s.world_from_body.wxyz();
+        let before = s.world_from_body().wxyz();
         for bad in [
             "lab=nope",
             "lecture=maybe",
@@ -211,7 +438,11 @@ mod tests {
             "q=1,0,0,0&m=1",
         ] {
             assert!(s.apply_fragment(bad).is_err(), "{bad} should be rejected");
-            assert_eq!(s.world_from_body.wxyz(), before, "{bad} changed the state");
+            assert_eq!(
+                s.world_from_body().wxyz(),
+                before,
+                "{bad} changed the state"
+            );
         }
     }
 
@@ -225,12 +456,107 @@ mod tests {
         let mut t = AppState::default();
         t.apply_fragment(&s.fragment())
             .expect("own fragment parses");
-        assert_eq!(t.world_from_body.wxyz(), s.world_from_body.wxyz());
-        assert_eq!(t.convention, s.convention);
-        assert_eq!(t.lab, Some(LabKind::Interp));
-        assert!(t.lecture);
-        assert_eq!(t.embed, Some(EmbedMode::Euler));
-        assert_eq!(t.views.names(), ["quaternion", "matrix"]);
+        assert_eq!(t.world_from_body().wxyz(), s.world_from_body().wxyz());
+        assert_eq!(t.convention(), s.convention());
+        assert_eq!(t.lab(), Some(LabKind::Interp));
+        assert!(t.lecture());
+        assert_eq!(t.embed(), Some(EmbedMode::Euler));
+        assert_eq!(t.views().names(), ["quaternion", "matrix"]);
+    }
+
+    fn x_turn(degrees: f64) -> Target {
+        Target::Euler(GivenEuler {
+            convention: EulerConvention::NOTES_XYZ,
+            degrees: [degrees, 0.0, 0.0],
+        })
+    }
+
+    #[test]
+    fn a_gesture_is_one_undo_entry() {
+        let mut s = AppState::default();
+        let drag = Gesture::new("α slider", 1);
+        for d in [10.0, 20.0, 30.0] {
+            s.apply(Edit::Gesture(drag, x_turn(d)));
+        }
+        assert_eq!(s.euler_degrees(), [30.0, 0.0, 0.0]);
+        // The next drag of the same slider is another gesture.
+        let again = Gesture::new("α slider", 9);
+        s.apply(Edit::Gesture(again, x_turn(40.0)));
+        s.apply(Edit::Gesture(again, x_turn(50.0)));
+        s.apply(Edit::Undo);
+        assert_eq!(s.euler_degrees(), [30.0, 0.0, 0.0]);
+        s.apply(Edit::Undo);
+        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
+        assert!(!s.can_undo());
+        // Any other edit ends a gesture: the same gesture after it starts a new entry.
+        s.apply(Edit::Gesture(drag, x_turn(5.0)));
+        s.apply(Edit::Lecture(true));
+        s.apply(Edit::Gesture(drag, x_turn(6.0)));
+        s.apply(Edit::Undo);
+        assert_eq!(s.euler_degrees(), [5.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn edits_apply_in_the_order_given() {
+        let a = Rotation::from_quat_wxyz([1.0, 1.0, 0.0, 0.0]).expect("valid");
+        let mut s = AppState::default();
+        for edit in [Edit::Rotation(a), Edit::Undo] {
+            s.apply(edit);
+        }
+        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
+        let mut t = AppState::default();
+        for edit in [Edit::Undo, Edit::Rotation(a)] {
+            t.apply(edit);
+        }
+        assert_eq!(t.world_from_body().wxyz(), a.wxyz());
+    }
+
+    #[test]
+    fn a_preset_sets_everything_at_once_and_undoes_as_one() {
+        let mut s = AppState::default();
+        let zyx = EulerConvention::parse("ZYX").expect("valid");
+        s.apply(Edit::Preset(Preset {
+            rotation: Some(Target::Euler(GivenEuler {
+                convention: zyx,
+                degrees: [30.0, 90.0, 20.0],
+            })),
+            convention: Some(zyx),
+            lab: Some(Some(LabKind::Euler)),
+        }));
+        assert_eq!(s.convention(), zyx);
+        assert_eq!(s.lab(), Some(LabKind::Euler));
+        assert_eq!(
+            s.euler_degrees(),
+            [30.0, 90.0, 20.0],
+            "the given angles, at the lock"
+        );
+        assert_eq!(s.snapshot().euler_degrees, [30.0, 90.0, 20.0]);
+        s.apply(Edit::Undo);
+        assert_eq!(s.convention(), EulerConvention::NOTES_XYZ);
+        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
+        s.apply(Edit::Redo);
+        assert_eq!(s.convention(), zyx);
+        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
+    }
+
+    #[test]
+    fn given_angles_out_of_range_are_shown_as_derived() {
+        let mut s = AppState::default();
+        s.apply_fragment("euler=xyz,370,0,0").expect("valid");
+        let derived = s.world_from_body().to_euler(s.convention()).angles;
+        assert_eq!(s.euler_degrees(), derived.map(f64::to_degrees));
+        s.apply_fragment("euler=xyz,30,90,20").expect("valid");
+        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
+        // Another convention shows derived angles; back in xyz the given ones return.
+        s.apply(Edit::Convention(
+            EulerConvention::parse("ZYX").expect("valid"),
+        ));
+        assert_ne!(s.euler_degrees(), [30.0, 90.0, 20.0]);
+        s.apply(Edit::Convention(EulerConvention::NOTES_XYZ));
+        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
+        // A rotation set another way derives fresh angles.
+        s.apply(Edit::Rotation(s.world_from_body().negated()));
+        assert_ne!(s.euler_degrees(), [30.0, 90.0, 20.0]);
     }
 
     #[test]
@@ -241,12 +567,12 @@ mod tests {
         s.apply(Edit::Rotation(a));
         s.apply(Edit::Rotation(b));
         s.apply(Edit::Undo);
-        assert_eq!(s.world_from_body.wxyz(), a.wxyz());
+        assert_eq!(s.world_from_body().wxyz(), a.wxyz());
         s.apply(Edit::Undo);
-        assert_eq!(s.world_from_body.wxyz(), Rotation::IDENTITY.wxyz());
+        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
         assert!(!s.can_undo());
         s.apply(Edit::Redo);
-        assert_eq!(s.world_from_body.wxyz(), a.wxyz());
+        assert_eq!(s.world_from_body().wxyz(), a.wxyz());
         s.apply(Edit::Reset);
         assert!(!s.can_redo());
     }
@@ -275,12 +601,12 @@ mod fuzz {
     /// Everything a fragment can change.
     fn everything(state: &AppState) -> impl PartialEq + std::fmt::Debug + use<> {
         (
-            state.world_from_body.wxyz(),
-            state.convention,
-            state.lab,
-            state.lecture,
-            state.embed,
-            state.views,
+            state.world_from_body().wxyz(),
+            state.convention(),
+            state.lab(),
+            state.lecture(),
+            state.embed(),
+            state.views(),
         )
     }
 

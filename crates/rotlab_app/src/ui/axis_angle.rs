@@ -3,7 +3,8 @@
 use rotlab_core::{DVec3, Rotation};
 
 use super::{
-    FieldName, Held, Notice, PanelState, View, angle_text, caption, fixed, number_field, triple,
+    FieldName, Held, Notice, PanelState, View, angle_text, caption, fixed, in_gesture,
+    number_field, triple,
 };
 use crate::state::{Edit, Snapshot};
 
@@ -33,15 +34,17 @@ pub(super) fn show_axis_angle(
         .map_or((snapshot.axis, snapshot.angle_degrees), |h| h.values);
     let mut typed = None;
     let mut active = false;
+    let mut changed_by = None;
     ui.horizontal_wrapped(|ui| {
         ui.label("axis u");
         ui.spacing_mut().interact_size.x = 80.0;
         for (i, (name, prefix)) in AXIS_NAMES.into_iter().zip(["x ", "y ", "z "]).enumerate() {
             let mut v = axis[i];
-            let (changed, editing) =
+            let (changed, editing, gesture) =
                 number_field(ui, &mut v, FieldName::Named { name, prefix }, 4, 0.002, "");
             active |= editing;
             if changed {
+                changed_by = changed_by.or(gesture);
                 let mut new_axis = axis;
                 new_axis[i] = v;
                 typed = Some((new_axis, degrees));
@@ -61,7 +64,7 @@ pub(super) fn show_axis_angle(
             (0.25, "°")
         };
         ui.spacing_mut().interact_size.x = 110.0;
-        let (changed, editing) = number_field(
+        let (changed, editing, gesture) = number_field(
             ui,
             &mut v,
             FieldName::Named {
@@ -74,6 +77,7 @@ pub(super) fn show_axis_angle(
         );
         active |= editing;
         if changed {
+            changed_by = changed_by.or(gesture);
             typed = Some((axis, if radians { v.to_degrees() } else { v }));
         }
     });
@@ -92,7 +96,7 @@ pub(super) fn show_axis_angle(
         angle_text(snapshot.angle_degrees, radians, 4),
         triple(snapshot.axis, 4)
     ));
-    edit
+    edit.map(|e| in_gesture(e, changed_by))
 }
 
 /// Turns a typed axis and angle (degrees) into an edit, with a notice if the axis was not unit
@@ -156,15 +160,17 @@ pub(super) fn show_rotation_vector(
     let shown = panel.rotation_vector.map_or(derived, |h| h.values);
     let mut typed = None;
     let mut active = false;
+    let mut changed_by = None;
     ui.horizontal_wrapped(|ui| {
         ui.label("θ·u");
         ui.spacing_mut().interact_size.x = 80.0;
         for (i, (name, prefix)) in VECTOR_NAMES.into_iter().zip(["x ", "y ", "z "]).enumerate() {
             let mut v = shown[i];
-            let (changed, editing) =
+            let (changed, editing, gesture) =
                 number_field(ui, &mut v, FieldName::Named { name, prefix }, 4, 0.002, "");
             active |= editing;
             if changed {
+                changed_by = changed_by.or(gesture);
                 let mut new = shown;
                 new[i] = v;
                 typed = Some(new);
@@ -204,5 +210,5 @@ pub(super) fn show_rotation_vector(
         fixed(length, 6),
         fixed(length.to_degrees(), 4)
     ));
-    edit
+    edit.map(|e| in_gesture(e, changed_by))
 }

@@ -111,7 +111,7 @@ pub(super) fn show(
         ui,
         "Every digit, in each library's own order. Select the text, or press Copy.",
     );
-    let degrees = panel.shown_euler_degrees(snapshot);
+    let degrees = snapshot.euler_degrees;
     for format in copy_formats(rotation, snapshot.convention, degrees) {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format.name).strong());

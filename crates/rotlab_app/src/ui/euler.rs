@@ -4,18 +4,11 @@
 use egui::{Color32, RichText};
 use rotlab_core::{EulerConvention, Rotation};
 
-use super::{ANGLE_NAMES, Held, PanelState, angle_text, caption, fixed};
-use crate::state::{Edit, GIMBAL_WARNING, Snapshot};
+use super::{ANGLE_NAMES, PanelState, angle_text, caption, edit_to, fixed, gesture};
+use crate::state::{Edit, Edits, GIMBAL_WARNING, GivenEuler, Snapshot, Target};
 
 /// Below this distance (degrees) from a lock the meter turns amber and explains what is coming.
 const GIMBAL_GRADING_DEGREES: f64 = 15.0;
-
-/// The angles the user set (degrees), in the convention they set them in.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct EulerHeld {
-    pub(super) degrees: [f64; 3],
-    pub(super) convention: EulerConvention,
-}
 
 /// The text of `conv`'s entry in the convention picker, e.g. `xyz   R = Rz(γ)·Ry(β)·Rx(α)`.
 #[must_use]
@@ -34,9 +27,14 @@ pub fn angle_range_degrees(conv: EulerConvention, i: usize) -> (f64, f64) {
     }
 }
 
-pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
+pub(super) fn show(
+    ui: &mut egui::Ui,
+    snapshot: &Snapshot,
+    panel: &mut PanelState,
+    edits: &mut Edits,
+) {
     let conv = snapshot.convention;
-    let mut edit = convention_picker(ui, conv);
+    edits.extend(convention_picker(ui, conv));
 
     ui.horizontal_wrapped(|ui| {
         ui.label("Angles in");
@@ -44,8 +42,9 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
         ui.selectable_value(&mut panel.radians, true, "radians");
     });
 
-    let mut degrees = panel.shown_euler_degrees(snapshot);
-    let mut changed = false;
+    // The state keeps the angles the user set, at the lock too, so the sliders never jump.
+    let mut degrees = snapshot.euler_degrees;
+    let mut changed = None;
     let radians = panel.radians;
     let slider_width = (ui.available_width() - 180.0).clamp(100.0, 320.0);
     ui.spacing_mut().slider_width = slider_width;
@@ -83,32 +82,29 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
                 "{}: the turn about the {frame} {axis} axis; drag, or click the number to type",
                 ANGLE_NAMES[i]
             ));
+        let gesture = gesture(ui, &response);
         if response.changed() && shown != before {
             *value = if radians { shown.to_degrees() } else { shown };
-            changed = true;
+            changed = Some(gesture);
         }
     }
 
     gimbal_meter(ui, snapshot, degrees[1], radians);
 
-    if changed {
+    if let Some(gesture) = changed {
         match Rotation::from_euler(conv, degrees.map(f64::to_radians)) {
-            Ok(r) => {
-                panel.euler = Some(Held {
-                    values: EulerHeld {
-                        degrees,
-                        convention: conv,
-                    },
-                    rotation: r.wxyz(),
-                });
-                edit = edit.or(Some(Edit::Rotation(r)));
+            Ok(_) => {
+                let given = GivenEuler {
+                    convention: conv,
+                    degrees,
+                };
+                edits.push(edit_to(Target::Euler(given), gesture));
             }
             Err(e) => {
                 ui.colored_label(ui.visuals().error_fg_color, e.to_string());
             }
         }
     }
-    edit
 }
 
 /// The 24 conventions in a drop-down, an extrinsic/intrinsic switch, and what the choice means.

@@ -5,7 +5,8 @@ use egui::RichText;
 use rotlab_core::{DMat3, MATRIX_TOLERANCE, Rotation, matrix_check, nearest_rotation};
 
 use super::{
-    FieldName, Held, Notice, PanelState, View, axis_colour, caption, fixed, number_field, triple,
+    FieldName, Held, Notice, PanelState, View, axis_colour, caption, fixed, in_gesture,
+    number_field, triple,
 };
 use crate::state::{Edit, Snapshot};
 
@@ -29,12 +30,13 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
     let rows = pending.unwrap_or(snapshot.matrix);
     let mut typed = None;
     let mut active = false;
+    let mut changed_by = None;
     let cell_width = ((ui.available_width() - 24.0) / 3.0).clamp(70.0, 110.0);
     super::rows(ui, 3, egui::vec2(6.0, 4.0), |ui, i| {
         for (j, value) in rows[i].iter().enumerate() {
             let mut v = *value;
             ui.spacing_mut().interact_size.x = cell_width;
-            let (changed, editing) = number_field(
+            let (changed, editing, gesture) = number_field(
                 ui,
                 &mut v,
                 FieldName::Named {
@@ -47,6 +49,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
             );
             active |= editing;
             if changed {
+                changed_by = changed_by.or(gesture);
                 let mut new_rows = rows;
                 new_rows[i][j] = v;
                 typed = Some(new_rows);
@@ -84,7 +87,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
     if let Some(notice) = panel.notice(View::Matrix) {
         notice.show(ui);
     }
-    edit
+    edit.map(|e| in_gesture(e, changed_by))
 }
 
 /// The columns of R: where the rotation takes the unit vectors x, y and z.

@@ -1,10 +1,12 @@
 //! The side panel: the one rotation as Euler angles, a quaternion, a matrix, an axis and angle, a
 //! rotation vector, plus a paste box and "copy as". Every view is editable.
 //!
-//! Views read a [`Snapshot`] derived from the state and return an [`Edit`]; they never change the
-//! state themselves. The view being edited keeps the user's own numbers in [`PanelState`] for as
-//! long as the rotation is the one those numbers produced; any other change (another view, undo,
-//! the URL, the JS API) drops them and the view follows the state again.
+//! Views read a [`Snapshot`] derived from the state and push [`Edit`]s into the frame's queue;
+//! they never change the state themselves. A change made by dragging or typing carries the
+//! widget's [`Gesture`], so one drag or one typed entry is one undo entry. The Euler angles a user
+//! sets are kept by the state itself; the other views being edited keep the user's own numbers
+//! in [`PanelState`] for as long as the rotation is the one those numbers produced; any other
+//! change (another view, undo, the URL, the JS API) drops them and the view follows the state.
 
 mod axis_angle;
 mod copy;
@@ -19,7 +21,7 @@ pub use euler::{angle_range_degrees, convention_choice_label};
 use egui::{Color32, RichText, TextStyle};
 use rotlab_core::Rotation;
 
-use crate::state::{AppState, Edit, EmbedMode, PanelView, Snapshot};
+use crate::state::{AppState, Edit, Edits, EmbedMode, Gesture, PanelView, Snapshot, Target};
 
 /// Greek names of the three Euler angles; angle i belongs to the i-th letter of the convention.
 pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
@@ -27,7 +29,6 @@ pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 /// Transient state of the views: the numbers of the view being edited and the notices they show.
 #[derive(Debug, Default)]
 pub struct PanelState {
-    euler: Option<Held<euler::EulerHeld>>,
     matrix: Option<Held<[[f64; 3]; 3]>>,
     quaternion: Option<Held<[f64; 4]>>,
     axis_angle: Option<Held<([f64; 3], f64)>>,
@@ -37,21 +38,9 @@ pub struct PanelState {
     paste: paste::PasteState,
     /// One notice per view, shown while the rotation is still the one it is about.
     notices: Vec<(View, Notice)>,
-    /// An edit to return next frame (a pasted fragment with a rotation *and* a convention).
-    queued: Option<Edit>,
 }
 
 impl PanelState {
-    /// The Euler angles (degrees) the panel shows: the user's own numbers while they still
-    /// describe the rotation in this convention, else the derived ones.
-    #[must_use]
-    pub fn shown_euler_degrees(&self, snapshot: &Snapshot) -> [f64; 3] {
-        self.euler
-            .as_ref()
-            .filter(|h| h.values.convention == snapshot.convention)
-            .map_or(snapshot.euler_degrees, |h| h.values.degrees)
-    }
-
     fn notice(&self, view: View) -> Option<&Notice> {
         self.notices
             .iter()
@@ -67,13 +56,6 @@ impl PanelState {
     /// Forgets every number and notice that is about another rotation than the current one.
     fn drop_stale(&mut self, snapshot: &Snapshot) {
         let q = snapshot.quaternion;
-        if self
-            .euler
-            .as_ref()
-            .is_some_and(|h| h.rotation != q || h.values.convention != snapshot.convention)
-        {
-            self.euler = None;
-        }
         drop_if_stale(&mut self.matrix, q);
         drop_if_stale(&mut self.quaternion, q);
         drop_if_stale(&mut self.axis_angle, q);
@@ -145,26 +127,27 @@ impl Notice {
     }
 }
 
-/// Shows the panel for `snapshot` and returns the edit the user made this frame, if any.
+/// Shows the panel for `snapshot` and pushes the edits the user made this frame.
 pub fn panel(
     ui: &mut egui::Ui,
     state: &AppState,
     snapshot: &Snapshot,
     panel: &mut PanelState,
-) -> Option<Edit> {
+    edits: &mut Edits,
+) {
     panel.drop_stale(snapshot);
     readable_text(ui);
-    let rotation = state.world_from_body;
-    let mut edit = panel.queued.take();
+    let rotation = state.world_from_body();
 
-    let only = match state.embed {
+    let only = match state.embed() {
         Some(EmbedMode::Matrix) => Some(Section::Matrix),
         Some(EmbedMode::Euler) => Some(Section::Euler),
         Some(EmbedMode::Quaternion) => Some(Section::Quaternion),
         Some(EmbedMode::SceneOnly) | None => None,
     };
     if let Some(section) = only {
-        return edit.or(section.show(ui, rotation, snapshot, panel));
+        section.show(ui, rotation, snapshot, panel, edits);
+        return;
     }
 
     ui.label(
@@ -173,18 +156,16 @@ pub fn panel(
     );
     for section in Section::ALL
         .into_iter()
-        .filter(|s| state.views.contains(s.view()))
+        .filter(|s| state.views().contains(s.view()))
     {
-        let response = egui::CollapsingHeader::new(section.title())
+        egui::CollapsingHeader::new(section.title())
             .default_open(true)
             .show(ui, |ui| {
                 show_unless_hidden(ui, section, |ui| {
-                    section.show(ui, rotation, snapshot, panel)
-                })
+                    section.show(ui, rotation, snapshot, panel, edits);
+                });
             });
-        edit = edit.or(response.body_returned.flatten());
     }
-    edit
 }
 
 /// Shows a section's body, or, when it lies wholly outside the visible part of the scroll area
@@ -195,11 +176,7 @@ pub fn panel(
 /// place. The height is re-measured whenever the section is shown, i.e. as soon as it is
 /// scrolled into view. With a focused widget everything is shown, so Tab can move focus into
 /// any section (egui drops the focus of a widget it does not see).
-fn show_unless_hidden(
-    ui: &mut egui::Ui,
-    section: Section,
-    body: impl FnOnce(&mut egui::Ui) -> Option<Edit>,
-) -> Option<Edit> {
+fn show_unless_hidden(ui: &mut egui::Ui, section: Section, body: impl FnOnce(&mut egui::Ui)) {
     let id = ui.scope_id().with(("section height", section.title()));
     let width = ui.available_width();
     let known: Option<(f32, f32)> = ui.data(|d| d.get_temp(id));
@@ -211,12 +188,11 @@ fn show_unless_hidden(
         && (top > visible.bottom() || top + height < visible.top())
     {
         ui.allocate_space(egui::vec2(width, height));
-        return None;
+        return;
     }
-    let edit = body(ui);
+    body(ui);
     let height = ui.min_rect().bottom() - top;
     ui.data_mut(|d| d.insert_temp(id, (height, width)));
-    edit
 }
 
 /// The panel's sections, top to bottom.
@@ -273,18 +249,18 @@ impl Section {
         rotation: Rotation,
         snapshot: &Snapshot,
         panel: &mut PanelState,
-    ) -> Option<Edit> {
+        edits: &mut Edits,
+    ) {
         match self {
-            Section::Euler => euler::show(ui, snapshot, panel),
-            Section::Quaternion => quaternion::show(ui, rotation, snapshot, panel),
-            Section::Matrix => matrix::show(ui, snapshot, panel),
-            Section::AxisAngle => axis_angle::show_axis_angle(ui, snapshot, panel),
-            Section::RotationVector => axis_angle::show_rotation_vector(ui, rotation, panel),
-            Section::Paste => paste::show(ui, snapshot, panel),
-            Section::Copy => {
-                copy::show(ui, rotation, snapshot, panel);
-                None
+            Section::Euler => euler::show(ui, snapshot, panel, edits),
+            Section::Quaternion => edits.extend(quaternion::show(ui, rotation, snapshot, panel)),
+            Section::Matrix => edits.extend(matrix::show(ui, snapshot, panel)),
+            Section::AxisAngle => edits.extend(axis_angle::show_axis_angle(ui, snapshot, panel)),
+            Section::RotationVector => {
+                edits.extend(axis_angle::show_rotation_vector(ui, rotation, panel));
             }
+            Section::Paste => edits.extend(paste::show(ui, snapshot, panel)),
+            Section::Copy => copy::show(ui, rotation, snapshot, panel),
         }
     }
 }
@@ -328,8 +304,53 @@ enum FieldName<'a> {
     Named { name: &'a str, prefix: &'a str },
 }
 
-/// A numeric field showing `decimals` decimals; returns whether the user changed `value` and
-/// whether it is being edited.
+/// The gesture a change of the widget behind `response` belongs to: one press-and-drag, or one
+/// stretch of keyboard focus (typing until Enter or blur, arrow keys), however many frames it
+/// lasts. `None` when the widget is neither pressed nor focused (a change from assistive
+/// technology): that change is an undo entry of its own.
+///
+/// Call it every frame the widget is shown: a gesture not seen in the previous pass has ended.
+fn gesture(ui: &egui::Ui, response: &egui::Response) -> Option<Gesture> {
+    let pressed = response.is_pointer_button_down_on() || response.dragged();
+    let kind: u8 = if pressed {
+        1
+    } else if response.has_focus() {
+        2
+    } else {
+        return None;
+    };
+    let pass = ui.ctx().cumulative_pass_nr();
+    let key = response.id.with("rotlab gesture");
+    ui.data_mut(|d| {
+        let gesture = match d.get_temp::<(u8, Gesture, u64)>(key) {
+            Some((k, g, last)) if k == kind && last + 1 >= pass => g,
+            _ => Gesture::new(response.id, pass),
+        };
+        d.insert_temp(key, (kind, gesture, pass));
+        Some(gesture)
+    })
+}
+
+/// `edit` as a step of `gesture`, when it sets the rotation and was made during one.
+fn in_gesture(edit: Edit, gesture: Option<Gesture>) -> Edit {
+    match (edit, gesture) {
+        (Edit::Rotation(r), Some(g)) => Edit::Gesture(g, Target::Rotation(r)),
+        (Edit::Euler(given), Some(g)) => Edit::Gesture(g, Target::Euler(given)),
+        (edit, _) => edit,
+    }
+}
+
+/// The edit that sets `target`: a step of `gesture`, or an edit of its own.
+fn edit_to(target: Target, gesture: Option<Gesture>) -> Edit {
+    match (gesture, target) {
+        (Some(g), target) => Edit::Gesture(g, target),
+        (None, Target::Rotation(r)) => Edit::Rotation(r),
+        (None, Target::Euler(given)) => Edit::Euler(given),
+    }
+}
+
+/// A numeric field showing `decimals` decimals; returns whether the user changed `value`,
+/// whether it is being edited, and the gesture of the change.
 fn number_field(
     ui: &mut egui::Ui,
     value: &mut f64,
@@ -337,7 +358,7 @@ fn number_field(
     decimals: usize,
     speed: f64,
     suffix: &str,
-) -> (bool, bool) {
+) -> (bool, bool, Option<Gesture>) {
     let before = *value;
     let mut drag = egui::DragValue::new(value)
         .speed(speed)
@@ -351,9 +372,11 @@ fn number_field(
         FieldName::LabelledBy(id) => response.labelled_by(id),
         FieldName::Named { name, .. } => response.accessible_name(name),
     };
+    let gesture = gesture(ui, &response);
     (
         response.changed() && *value != before,
         response.dragged() || response.has_focus(),
+        gesture,
     )
 }
 
@@ -448,7 +471,13 @@ mod tests {
             ..egui::RawInput::default()
         };
         let mut output = ctx.run_ui(input, |ui| {
-            let _ = panel(ui, &state, &snapshot, &mut panel_state);
+            panel(
+                ui,
+                &state,
+                &snapshot,
+                &mut panel_state,
+                &mut Edits::default(),
+            );
         });
         output.textures_delta.clear(); // nothing paints them here
         output.platform_output.num_completed_passes

@@ -6,7 +6,7 @@ use rotlab_core::text::{self, QuatOrder};
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
 use super::{Notice, PanelState, View, caption, matrix};
-use crate::state::{Edit, Snapshot};
+use crate::state::{Edit, GivenEuler, Preset, Snapshot, Target};
 
 /// Accessible name of the paste field.
 pub const PASTE_NAME: &str = "paste box";
@@ -32,7 +32,7 @@ impl Default for PasteState {
 enum Reading {
     /// A rotation (and maybe a convention), with a sentence saying how the text was read.
     Rotation {
-        rotation: Option<Rotation>,
+        rotation: Option<Target>,
         convention: Option<EulerConvention>,
         how: String,
     },
@@ -55,7 +55,13 @@ fn read(s: &str, order: QuatOrder) -> Option<Reading> {
                     .to_owned(),
             ),
             Ok(spec) => Reading::Rotation {
-                rotation: spec.rotation,
+                rotation: match spec.euler {
+                    Some((convention, degrees)) => Some(Target::Euler(GivenEuler {
+                        convention,
+                        degrees,
+                    })),
+                    None => spec.rotation.map(Target::Rotation),
+                },
                 convention: spec.convention,
                 how: "a rotlab URL fragment".to_owned(),
             },
@@ -69,7 +75,7 @@ fn read(s: &str, order: QuatOrder) -> Option<Reading> {
     Some(match numbers.len() {
         3 => match Rotation::from_rotation_vector(DVec3::new(numbers[0], numbers[1], numbers[2])) {
             Ok(r) => Reading::Rotation {
-                rotation: Some(r),
+                rotation: Some(Target::Rotation(r)),
                 convention: None,
                 how: "3 numbers: read as a rotation vector θ·u (radians)".to_owned(),
             },
@@ -77,7 +83,7 @@ fn read(s: &str, order: QuatOrder) -> Option<Reading> {
         },
         4 => match text::parse_quaternion(s, order) {
             Ok(r) => Reading::Rotation {
-                rotation: Some(r),
+                rotation: Some(Target::Rotation(r)),
                 convention: None,
                 how: match order {
                     QuatOrder::Wxyz => "4 numbers: a quaternion (w, x, y, z), normalised",
@@ -89,7 +95,7 @@ fn read(s: &str, order: QuatOrder) -> Option<Reading> {
         },
         9 => match text::parse_matrix(s) {
             Ok(r) => Reading::Rotation {
-                rotation: Some(r),
+                rotation: Some(Target::Rotation(r)),
                 convention: None,
                 how: "9 numbers: a rotation matrix, row by row".to_owned(),
             },
@@ -146,17 +152,19 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
         }) => {
             ui.label(RichText::new(how).italics());
             if ui.button("Apply pasted").clicked() {
+                // Rotation and convention at once: one edit, one undo entry.
                 edit = match (rotation, convention) {
-                    (Some(r), Some(c)) => {
-                        panel.queued = Some(Edit::Convention(c));
-                        ui.ctx().request_repaint();
-                        Some(Edit::Rotation(r))
-                    }
-                    (Some(r), None) => Some(Edit::Rotation(r)),
+                    (Some(target), Some(c)) => Some(Edit::Preset(Preset {
+                        rotation: Some(target),
+                        convention: Some(c),
+                        lab: None,
+                    })),
+                    (Some(Target::Rotation(r)), None) => Some(Edit::Rotation(r)),
+                    (Some(Target::Euler(given)), None) => Some(Edit::Euler(given)),
                     (None, Some(c)) => Some(Edit::Convention(c)),
                     (None, None) => None,
                 };
-                if let Some(r) = rotation {
+                if let Some(r) = rotation.as_ref().and_then(target_rotation) {
                     panel.set_notice(View::Paste, Notice::info("Applied.", r.wxyz()));
                 }
             }
@@ -168,6 +176,14 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
     edit
 }
 
+/// The rotation a pasted target makes.
+fn target_rotation(target: &Target) -> Option<Rotation> {
+    match target {
+        Target::Rotation(r) => Some(*r),
+        Target::Euler(given) => given.rotation(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -175,7 +191,8 @@ mod tests {
     fn rotation(s: &str, order: QuatOrder) -> Rotation {
         match read(s, order) {
             Some(Reading::Rotation {
-                rotation: Some(r), ..
+                rotation: Some(Target::Rotation(r)),
+                ..
             }) => r,
             other => panic!("{s}: {other:?}"),
         }

@@ -5,8 +5,8 @@ use egui::RichText;
 use rotlab_core::{DQuat, Rotation};
 
 use super::{
-    FieldName, Held, Notice, PanelState, View, caption, fixed, label_cell, number_field, rows,
-    triple,
+    FieldName, Held, Notice, PanelState, View, caption, fixed, in_gesture, label_cell,
+    number_field, rows, triple,
 };
 use crate::state::{Edit, Snapshot};
 
@@ -30,14 +30,16 @@ pub(super) fn show(
     let shown = panel.quaternion.map_or(snapshot.quaternion, |h| h.values);
     let mut typed = None;
     let mut active = false;
+    let mut changed_by = None;
     rows(ui, 4, egui::vec2(8.0, 4.0), |ui, i| {
         let label = label_cell(ui, RichText::new(FIELD_NAMES[i]).monospace().strong());
         let mut v = shown[i];
         ui.spacing_mut().interact_size.x = 130.0;
-        let (changed, editing) =
+        let (changed, editing, gesture) =
             number_field(ui, &mut v, FieldName::LabelledBy(label.id), 9, 0.002, "");
         active |= editing;
         if changed {
+            changed_by = changed_by.or(gesture);
             let mut q = shown;
             q[i] = v;
             typed = Some(q);
@@ -76,7 +78,7 @@ pub(super) fn show(
             edit = Some(Edit::Rotation(negated));
         }
     });
-    edit
+    edit.map(|e| in_gesture(e, changed_by))
 }
 
 /// Turns four typed numbers into an edit, with a notice if they were not unit (or were zero).

@@ -9,19 +9,24 @@ use rotlab_app::RotlabApp;
 
 /// The whole app in a 1280×720 window (wgpu: lavapipe in CI) with `fragment` applied.
 pub fn app(fragment: &str) -> Harness<'static, RotlabApp> {
+    app_with_size(fragment, [1280.0, 720.0])
+}
+
+/// The whole app in a window of `size` points with `fragment` applied.
+pub fn app_with_size(fragment: &str, size: [f32; 2]) -> Harness<'static, RotlabApp> {
     let fragment = fragment.to_owned();
     let mut harness = Harness::builder()
-        .with_size([1280.0, 720.0])
+        .with_size(size)
         .wgpu()
         .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
     settle(&mut harness);
     harness
 }
 
-/// A few frames. Not `run()`: the main panel may keep re-emitting its rotation for a while
-/// (app.rs), and the labs need no settling beyond layout.
+/// Runs frames until the app asks for no more (egui's `run`): every edit is applied in the
+/// frame it is made, so one pass after an input shows its effect everywhere.
 pub fn settle(harness: &mut Harness<'_, RotlabApp>) {
-    harness.run_steps(6);
+    harness.run();
 }
 
 /// The text of the label starting with `prefix`.

@@ -1,0 +1,44 @@
+//! The native window (eframe on winit).
+
+/// A native window has no address bar: nothing to keep in step.
+#[derive(Debug, Default)]
+pub struct AddressBar;
+
+impl AddressBar {
+    /// Nothing to keep in step.
+    #[must_use]
+    pub fn new() -> Self {
+        Self
+    }
+
+    /// Nothing to do natively.
+    pub fn sync(&mut self, _ctx: &egui::Context, _fragment: &str) {}
+
+    /// Nothing to forget natively.
+    pub fn forget(&mut self) {}
+}
+
+pub fn save_png(width: u32, height: u32, rgba: &[u8], name: &str) {
+    match write_png(std::path::Path::new(name), width, height, rgba) {
+        Ok(()) => log::info!("saved the scene as {name}"),
+        Err(e) => log::error!("could not save {name}: {e}"),
+    }
+}
+
+fn write_png(path: &std::path::Path, w: u32, h: u32, rgba: &[u8]) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
+    writer.write_image_data(rgba).map_err(|e| e.to_string())
+}
+
+pub fn toggle_fullscreen(ctx: &egui::Context) {
+    let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+    ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+}
+
+pub fn share_link(fragment: &str) -> String {
+    format!("#{fragment}")
+}

@@ -1,0 +1,145 @@
+//! The browser: small helpers that are simpler in JS, and the address bar.
+
+use wasm_bindgen::prelude::*;
+
+/// A PNG download of RGBA pixels, the change notification behind `rotlab.on("change", …)` and the
+/// postMessage events, and fullscreen.
+#[wasm_bindgen(inline_js = r#"
+export function rotlab_download_png(width, height, rgba, name) {
+  const canvas = document.createElement('canvas');
+  canvas.width = width;
+  canvas.height = height;
+  const context = canvas.getContext('2d');
+  context.putImageData(new ImageData(new Uint8ClampedArray(rgba), width, height), 0, 0);
+  canvas.toBlob((blob) => {
+    if (!blob) return;
+    const link = document.createElement('a');
+    link.href = URL.createObjectURL(blob);
+    link.download = name;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+  }, 'image/png');
+}
+export function rotlab_notify_change() {
+  const hook = window.__rotlab_changed;
+  if (typeof hook === 'function') hook();
+}
+export function rotlab_toggle_fullscreen() {
+  if (document.fullscreenElement) {
+    document.exitFullscreen().catch(() => {});
+  } else {
+    document.documentElement.requestFullscreen().catch(() => {});
+  }
+}
+"#)]
+extern "C" {
+    fn rotlab_download_png(width: u32, height: u32, rgba: &[u8], name: &str);
+    fn rotlab_notify_change();
+    fn rotlab_toggle_fullscreen();
+}
+
+pub fn save_png(width: u32, height: u32, rgba: &[u8], name: &str) {
+    rotlab_download_png(width, height, rgba, name);
+}
+
+pub fn toggle_fullscreen(_ctx: &egui::Context) {
+    rotlab_toggle_fullscreen();
+}
+
+pub fn share_link(fragment: &str) -> String {
+    let base = web_sys::window()
+        .and_then(|w| w.location().href().ok())
+        .unwrap_or_default();
+    let base = base.split('#').next().unwrap_or_default();
+    format!("{base}#{fragment}")
+}
+
+/// The least time between two writes of the address bar. Dragging a slider changes the fragment
+/// every frame, and `history.replaceState` is slow (about 3 ms a call in Chromium without a GPU)
+/// and limited by browsers (Safari throws after 100 calls in 30 s, Chromium throttles and logs an
+/// error after 200 in 10 s).
+const ADDRESS_BAR_INTERVAL_S: f64 = 0.35;
+
+/// Keeps the address bar's fragment equal to the state's, without a new history entry or a
+/// `hashchange`, and tells JS listeners when it changed.
+#[derive(Debug)]
+pub struct AddressBar {
+    /// The fragment [`Self::sync`] last handled (empty: unknown).
+    synced: String,
+    /// The `#fragment` the address bar should show but does not yet.
+    pending: Option<String>,
+    /// The egui time (seconds) of the last write.
+    last_write: f64,
+}
+
+impl Default for AddressBar {
+    fn default() -> Self {
+        Self {
+            synced: String::new(),
+            pending: None,
+            last_write: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl AddressBar {
+    /// An address bar not yet compared with the state.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Called every frame with the state's fragment: a fragment already handled (and not changed
+    /// since by a `hashchange`) is not compared with the address bar again, which would cost a
+    /// call into the browser per frame. JS listeners hear of every change at once; the address
+    /// bar is written at most every [`ADDRESS_BAR_INTERVAL_S`], and the last fragment of a burst
+    /// is always written (a repaint is asked for when it is due).
+    pub fn sync(&mut self, ctx: &egui::Context, fragment: &str) {
+        if self.synced != fragment {
+            let Some(window) = web_sys::window() else {
+                return;
+            };
+            let wanted = format!("#{fragment}");
+            fragment.clone_into(&mut self.synced);
+            let in_address_bar = window.location().hash().ok().as_deref() == Some(wanted.as_str());
+            // What the address bar shows, or will once the pending write is done: listeners
+            // hear of every fragment that differs from it (also of a return to the one it still
+            // shows).
+            let news = self
+                .pending
+                .as_ref()
+                .map_or(!in_address_bar, |p| *p != wanted);
+            self.pending = (!in_address_bar).then_some(wanted);
+            if news {
+                rotlab_notify_change();
+            }
+        }
+        self.write(ctx);
+    }
+
+    /// The address bar now says something else (a `hashchange`): the next frame writes the
+    /// state's fragment.
+    pub fn forget(&mut self) {
+        self.synced.clear();
+    }
+
+    /// Writes the pending fragment into the address bar if the last write was long enough ago,
+    /// or asks for a repaint when it will be.
+    fn write(&mut self, ctx: &egui::Context) {
+        let now = ctx.input(|i| i.time);
+        let wait = self.last_write + ADDRESS_BAR_INTERVAL_S - now;
+        if self.pending.is_some() && wait > 0.0 {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
+            return;
+        }
+        let Some(wanted) = self.pending.take() else {
+            return;
+        };
+        self.last_write = now;
+        if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+            history
+                .replace_state_with_url(&JsValue::NULL, "", Some(&wanted))
+                .ok();
+        }
+    }
+}

@@ -5,9 +5,13 @@
 //! - `serve [--port N]`: `build`, then serve `dist/` on <http://127.0.0.1:8080> (or N).
 //! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo test`, the wasm build and
 //!   the browser end-to-end tests in `tests/`. This is the one command CI runs.
+//!
+//! Commands that build for the web first add the `wasm32-unknown-unknown` target to the pinned
+//! toolchain when it is missing (`toolchain.rs`).
 
 mod bench;
 mod serve;
+mod toolchain;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -20,7 +24,17 @@ const FORBIDDEN_IN_CORE: [&str; 5] = ["wgpu", "egui", "eframe", "winit", "wasm-b
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
+    let command = args.first().map(String::as_str);
+    // Every command that builds for the web first makes sure the toolchain can.
+    let ready = if matches!(
+        command,
+        Some("build" | "dist" | "serve" | "test" | "bench" | "soak")
+    ) {
+        toolchain::ensure_wasm_target()
+    } else {
+        Ok(())
+    };
+    let result = ready.and_then(|()| match command {
         Some("build" | "dist") => build_dist_with(profile_arg(&args)).map(|_| ()),
         Some("serve") => port_arg(&args).and_then(|port| {
             let dist = build_dist_with(profile_arg(&args))?;
@@ -34,7 +48,7 @@ fn main() {
             "usage: cargo xtask <build|dist [--profiling]|serve [--port N] [--profiling]|test|bench [--no-build]|fuzz|soak [--minutes N]>"
                 .to_owned(),
         ),
-    };
+    });
     if let Err(e) = result {
         eprintln!("xtask: {e}");
         std::process::exit(1);

@@ -3,8 +3,8 @@
 //! - `build` (alias `dist`): wasm32 release build, wasm-bindgen (as a library, no CLI download),
 //!   and a static `dist/` that works from any static host and from a sub-path.
 //! - `serve [--port N]`: `build`, then serve `dist/` on <http://127.0.0.1:8080> (or N).
-//! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo test`, the wasm build and
-//!   the browser end-to-end tests in `tests/`. This is the one command CI runs.
+//! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo doc` with warnings
+//!   denied, `cargo test`, the wasm build and the browser end-to-end tests in `tests/`. This is the one command CI runs.
 //!
 //! Commands that build for the web first add the `wasm32-unknown-unknown` target to the pinned
 //! toolchain when it is missing (`toolchain.rs`).
@@ -347,6 +347,12 @@ fn test() -> Result {
         "-D",
         "warnings",
     ])?;
+    // Broken intra-doc links and malformed doc comments fail like lints do.
+    run_with_env(
+        &cargo_program(),
+        &["doc", "--no-deps", "--workspace"],
+        &[("RUSTDOCFLAGS", "-D warnings")],
+    )?;
     // The test build is the native lint of the tested crates: clippy-driver, as cargo's
     // workspace wrapper, compiles every target (benches and examples too) and lints it with
     // `-D warnings`, so the dependencies are built once instead of once for clippy and once for

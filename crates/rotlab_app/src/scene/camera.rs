@@ -29,7 +29,7 @@ impl OrbitCamera {
         self.yaw = self.yaw.rem_euclid(std::f32::consts::TAU);
     }
 
-    /// Zooms by a factor (>1 brings the camera closer), clamped to [`DISTANCE_RANGE`].
+    /// Zooms by a factor (>1 brings the camera closer), clamped to `DISTANCE_RANGE`.
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
             self.distance = (self.distance / factor).clamp(DISTANCE_RANGE.0, DISTANCE_RANGE.1);

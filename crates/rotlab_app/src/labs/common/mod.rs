@@ -1,0 +1,50 @@
+//! Pieces the labs share: rotation pickers and number displays ([`widgets`]), a play/pause clock
+//! ([`player`]), side-by-side scene views with painter overlays ([`views`]), and a small line
+//! chart ([`chart`]). This module keeps the few helpers about rotations they all use.
+
+mod chart;
+mod player;
+mod views;
+mod widgets;
+
+pub use chart::{Series, chart};
+pub use player::Player;
+pub use views::{columns, side_by_side, split_rows, view};
+pub use widgets::{euler_sliders, matrix_grid, number, quat_text, rotation_picker, vec_text};
+
+use egui::Color32;
+use rotlab_core::{DVec3, EulerConvention, Rotation};
+
+/// Colours of the compared methods / paths (sRGB).
+pub const COLORS: [Color32; 4] = [
+    Color32::from_rgb(242, 209, 107),
+    Color32::from_rgb(111, 214, 232),
+    Color32::from_rgb(255, 120, 150),
+    Color32::from_rgb(160, 230, 120),
+];
+
+/// The marked point whose path the labs draw: the aircraft's nose direction (body x) at radius 2.
+pub const MARKED_POINT: DVec3 = DVec3::new(2.0, 0.0, 0.0);
+
+/// The rotation with Euler angles `degrees` in `conv` (identity if an angle is not finite).
+#[must_use]
+pub fn from_degrees(conv: EulerConvention, degrees: [f64; 3]) -> Rotation {
+    Rotation::from_euler(conv, degrees.map(f64::to_radians)).unwrap_or(Rotation::IDENTITY)
+}
+
+/// The Euler angles of `r` in `conv`, in degrees.
+#[must_use]
+pub fn to_degrees(r: &Rotation, conv: EulerConvention) -> [f64; 3] {
+    r.to_euler(conv).angles.map(f64::to_degrees)
+}
+
+/// The largest componentwise difference of two rotations' quaternions, after matching signs.
+#[must_use]
+pub fn quat_distance(a: &Rotation, b: &Rotation) -> f64 {
+    let (p, q) = (a.quat(), b.quat());
+    let d = |q: rotlab_core::DQuat| {
+        let e = p - q;
+        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
+    };
+    d(q).min(d(-q))
+}

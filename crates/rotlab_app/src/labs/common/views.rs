@@ -1,0 +1,186 @@
+//! Layout of the central area (columns, side by side, rows), one scene view per rect, and painter
+//! overlays drawn on top of a view (paths, points, labels).
+
+use egui::{Color32, Pos2, Rect, Stroke, Vec2};
+use rotlab_core::DVec3;
+
+use crate::scene::{self, OrbitCamera, SceneDesc};
+
+/// `n` equal columns of `rect` with a gap.
+#[must_use]
+pub fn columns(rect: Rect, n: usize) -> Vec<Rect> {
+    let gap = 4.0;
+    let n = n.max(1);
+    let w = (rect.width() - gap * (n - 1) as f32) / n as f32;
+    (0..n)
+        .map(|i| {
+            let x = rect.min.x + i as f32 * (w + gap);
+            Rect::from_min_size(Pos2::new(x, rect.min.y), Vec2::new(w, rect.height()))
+        })
+        .collect()
+}
+
+/// `n` equal parts of `rect` side by side: columns if it is wider than tall, else rows.
+#[must_use]
+pub fn side_by_side(rect: Rect, n: usize) -> Vec<Rect> {
+    if rect.width() >= rect.height() {
+        return columns(rect, n);
+    }
+    let n = n.max(1);
+    let gap = 4.0;
+    let h = (rect.height() - gap * (n - 1) as f32) / n as f32;
+    (0..n)
+        .map(|i| {
+            let y = rect.min.y + i as f32 * (h + gap);
+            Rect::from_min_size(Pos2::new(rect.min.x, y), Vec2::new(rect.width(), h))
+        })
+        .collect()
+}
+
+/// Splits `rect` at `fraction` of its height: (top, bottom).
+#[must_use]
+pub fn split_rows(rect: Rect, fraction: f32) -> (Rect, Rect) {
+    let y = rect.min.y + rect.height() * fraction;
+    (
+        Rect::from_min_max(rect.min, Pos2::new(rect.max.x, y - 2.0)),
+        Rect::from_min_max(Pos2::new(rect.min.x, y + 2.0), rect.max),
+    )
+}
+
+/// One 3D view in `rect`, with a title, and a projector for painting over it.
+pub fn view(
+    ui: &mut egui::Ui,
+    id_salt: &str,
+    rect: Rect,
+    camera: &mut OrbitCamera,
+    desc: &SceneDesc,
+    title: &str,
+    title_color: Color32,
+) -> Overlay {
+    let mut child = ui.new_child(
+        egui::UiBuilder::new()
+            .id_salt(id_salt)
+            .max_rect(rect)
+            .layout(egui::Layout::top_down(egui::Align::Min)),
+    );
+    // A view narrower than tall sees the body through the same vertical field of view, so it
+    // would be cropped at the sides: move the eye back for it, and keep the shared camera's own
+    // distance (orbiting in any view still turns them all).
+    let fit = (1.0 / rect.aspect_ratio().max(0.1)).max(1.0);
+    let mut view_camera = camera.clone();
+    view_camera.distance *= fit;
+    scene::show(&mut child, &mut view_camera, desc);
+    let overlay = Overlay::new(ui, rect, &view_camera);
+    camera.yaw = view_camera.yaw;
+    camera.pitch = view_camera.pitch;
+    camera.distance = view_camera.distance / fit;
+    overlay.painter.text(
+        rect.left_top() + Vec2::new(8.0, 6.0),
+        egui::Align2::LEFT_TOP,
+        title,
+        egui::FontId::monospace(14.0),
+        title_color,
+    );
+    overlay
+}
+
+/// Paints over a 3D view with the view's own camera projection.
+pub struct Overlay {
+    /// A painter clipped to the view.
+    pub painter: egui::Painter,
+    rect: Rect,
+    /// The view's camera (its matrices are recomputed per point: the type is the scene's own).
+    camera: OrbitCamera,
+}
+
+impl Overlay {
+    /// An overlay of `rect` seen by `camera`.
+    #[must_use]
+    pub fn new(ui: &egui::Ui, rect: Rect, camera: &OrbitCamera) -> Self {
+        Self {
+            painter: ui.painter_at(rect),
+            rect,
+            camera: camera.clone(),
+        }
+    }
+
+    /// The screen position of a world point (`None` behind the camera).
+    #[must_use]
+    pub fn project(&self, p: DVec3) -> Option<Pos2> {
+        let uv = self
+            .camera
+            .matrices(self.rect.aspect_ratio())
+            .project(p.as_vec3())?;
+        Some(self.rect.min + Vec2::new(uv.x * self.rect.width(), uv.y * self.rect.height()))
+    }
+
+    /// Whether a point on a sphere about the origin faces the camera.
+    fn front(&self, p: DVec3) -> bool {
+        p.dot(self.camera.eye().as_dvec3()) >= 0.0
+    }
+
+    /// A polyline through world points; the parts on the far side of the origin are fainter.
+    pub fn path(&self, points: &[DVec3], color: Color32, width: f32) {
+        for pair in points.windows(2) {
+            let (Some(a), Some(b)) = (self.project(pair[0]), self.project(pair[1])) else {
+                continue;
+            };
+            let c = if self.front(pair[0]) {
+                color
+            } else {
+                color.gamma_multiply(0.4)
+            };
+            self.painter.line_segment([a, b], Stroke::new(width, c));
+        }
+    }
+
+    /// A dot at a world point.
+    pub fn dot(&self, p: DVec3, radius: f32, color: Color32) {
+        if let Some(s) = self.project(p) {
+            self.painter.circle_filled(s, radius, color);
+            self.painter
+                .circle_stroke(s, radius, Stroke::new(1.0, Color32::BLACK));
+        }
+    }
+
+    /// An arrow from the origin to `p`, with a text at its tip.
+    pub fn arrow(&self, from: DVec3, to: DVec3, color: Color32, width: f32, text: &str) {
+        let (Some(a), Some(b)) = (self.project(from), self.project(to)) else {
+            return;
+        };
+        self.painter.arrow(a, b - a, Stroke::new(width, color));
+        if !text.is_empty() {
+            self.painter.text(
+                b + Vec2::new(6.0, -6.0),
+                egui::Align2::LEFT_BOTTOM,
+                text,
+                egui::FontId::proportional(14.0),
+                color,
+            );
+        }
+    }
+
+    /// A text beside a world point.
+    pub fn label(&self, p: DVec3, text: &str, color: Color32) {
+        if let Some(s) = self.project(p) {
+            self.painter.text(
+                s + Vec2::new(7.0, -7.0),
+                egui::Align2::LEFT_BOTTOM,
+                text,
+                egui::FontId::monospace(13.0),
+                color,
+            );
+        }
+    }
+
+    /// A text line at the bottom left of the view (`line` 0 is the lowest).
+    pub fn caption(&self, line: usize, text: &str, color: Color32) {
+        self.painter.text(
+            self.rect.left_bottom() + Vec2::new(8.0, -6.0 - 18.0 * line as f32),
+            egui::Align2::LEFT_BOTTOM,
+            text,
+            egui::FontId::monospace(13.0),
+            color,
+        );
+    }
+}

@@ -1,6 +1,5 @@
 //! The eframe application: owns the state, lays out the panel and the scene, applies edits.
 
-use std::fmt::Write as _;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -9,7 +8,7 @@ use crate::command::{self, Command};
 use crate::labs::Labs;
 use crate::platform;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, Edits, EmbedMode, Preset, Snapshot};
+use crate::state::{AppState, Edit, Edits, EmbedMode, Preset, Snapshot, api};
 use crate::ui::{self, PanelState};
 
 /// How many frame times [`RotlabApp::frame_ms`] keeps.
@@ -144,34 +143,24 @@ impl RotlabApp {
         }
     }
 
-    /// The `rotlab.state()` object as JSON, with the camera added.
+    /// The `rotlab.state()` object as JSON.
     #[must_use]
     pub fn state_json(&self) -> String {
-        let mut json = self
-            .state
-            .snapshot()
-            .to_json(&self.backend, self.state.lab());
-        json.pop();
-        let _ = write!(
-            json,
-            ",\"camera\":{{\"yaw_degrees\":{:?},\"pitch_degrees\":{:?},\"distance\":{:?}}},\"msaa\":{},\"lecture\":{},\"embed\":{},\"views\":[{}]}}",
-            f64::from(self.camera.yaw.to_degrees()),
-            f64::from(self.camera.pitch.to_degrees()),
-            f64::from(self.camera.distance),
-            self.msaa_samples,
-            self.state.lecture(),
-            self.state
-                .embed()
-                .map_or_else(|| "null".to_owned(), |e| format!("\"{}\"", e.name())),
-            self.state
-                .views()
-                .names()
-                .iter()
-                .map(|n| format!("\"{n}\""))
-                .collect::<Vec<_>>()
-                .join(","),
-        );
-        json
+        let camera = [
+            self.camera.yaw.to_degrees(),
+            self.camera.pitch.to_degrees(),
+            self.camera.distance,
+        ]
+        .map(f64::from);
+        api::state_json(
+            &self.state,
+            &self.state.snapshot(),
+            api::Surroundings {
+                backend: &self.backend,
+                camera,
+                msaa: self.msaa_samples,
+            },
+        )
     }
 
     /// The central panel: the running lab's picture, or the 3D scene of the rotation.

@@ -8,6 +8,7 @@
 //! entry (a slider drag, a typed field until Enter or blur). A [`Preset`] sets the rotation, the
 //! convention and the lab at once: one edit, one undo entry.
 
+pub mod api;
 mod history;
 mod options;
 mod snapshot;

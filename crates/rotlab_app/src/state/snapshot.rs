@@ -1,10 +1,8 @@
 //! Every view of one rotation, derived at once: what the panel shows and `rotlab.state()` returns.
 
-use std::fmt::Write as _;
-
 use rotlab_core::{EulerConvention, GimbalReport, Rotation};
 
-use super::{GIMBAL_WARNING, LabKind};
+use super::GIMBAL_WARNING;
 
 /// The derived views of a rotation. Angles in degrees, as the UI and the JS API show them.
 #[derive(Clone, Debug)]
@@ -48,88 +46,11 @@ impl Snapshot {
     pub fn near_gimbal_lock(&self) -> bool {
         self.gimbal.locked || self.gimbal.margin < GIMBAL_WARNING
     }
-
-    /// The `rotlab.state()` object as JSON, with `backend` ("webgpu", "webgl2", …) and the open
-    /// lab (`null` when none) added.
-    #[must_use]
-    pub fn to_json(&self, backend: &str, lab: Option<LabKind>) -> String {
-        let mut s = String::with_capacity(512);
-        s.push_str("{\"quaternion\":");
-        push_array(&mut s, &self.quaternion);
-        s.push_str(",\"matrix\":[");
-        for (i, row) in self.matrix.iter().enumerate() {
-            if i > 0 {
-                s.push(',');
-            }
-            push_array(&mut s, row);
-        }
-        let _ = write!(
-            s,
-            "],\"euler\":{{\"seq\":\"{}\",\"degrees\":",
-            self.convention.name()
-        );
-        push_array(&mut s, &self.euler_degrees);
-        s.push_str("},\"axis_angle\":{\"axis\":");
-        push_array(&mut s, &self.axis);
-        let _ = write!(
-            s,
-            ",\"degrees\":{}}},\"gimbal_lock\":{{\"locked\":{},\"margin_degrees\":{}}},\"backend\":\"{}\",\"lab\":{}}}",
-            json_number(self.angle_degrees),
-            self.near_gimbal_lock(),
-            json_number(self.gimbal.margin.to_degrees()),
-            backend.escape_default(),
-            lab.map_or_else(|| "null".to_owned(), |l| format!("\"{}\"", l.name())),
-        );
-        s
-    }
-}
-
-fn push_array(s: &mut String, values: &[f64]) {
-    s.push('[');
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            s.push(',');
-        }
-        s.push_str(&json_number(*v));
-    }
-    s.push(']');
-}
-
-/// Shortest round-trip decimal; JSON has no NaN or infinity, so those become `null`.
-fn json_number(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:?}")
-    } else {
-        "null".to_owned()
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn json_has_every_field_and_exact_numbers() {
-        let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])
-            .expect("finite");
-        let json =
-            Snapshot::of(r, EulerConvention::NOTES_XYZ).to_json("webgl2", Some(LabKind::TwoD));
-        for key in [
-            "\"quaternion\":[",
-            "\"matrix\":[[",
-            "\"seq\":\"xyz\"",
-            "\"axis_angle\"",
-            "\"locked\":false",
-            "\"backend\":\"webgl2\"",
-        ] {
-            assert!(json.contains(key), "{key} missing in {json}");
-        }
-        let w = format!("{:?}", r.wxyz()[0]);
-        assert!(
-            json.contains(&w),
-            "w must be written with every digit: {json}"
-        );
-    }
 
     #[test]
     fn near_lock_is_reported() {

@@ -1,0 +1,172 @@
+//! The object `rotlab.state()` returns, written by one serializer (`serde_json`): every field
+//! derived from the state, plus what the app knows of its surroundings (backend, camera, samples).
+
+use serde::Serialize;
+
+use super::{AppState, Snapshot};
+
+/// What the app adds to the state's own fields: the graphics backend, the orbit camera (degrees)
+/// and the scene's samples per pixel.
+#[derive(Clone, Copy, Debug)]
+pub struct Surroundings<'a> {
+    /// "webgpu", "webgl2", "vulkan", … or "none".
+    pub backend: &'a str,
+    /// The camera's yaw and pitch in degrees and its distance.
+    pub camera: [f64; 3],
+    /// Samples per pixel of the 3D scene.
+    pub msaa: u32,
+}
+
+/// `rotlab.state()`, field for field as the README documents it (numbers with every digit;
+/// a number that is not finite becomes `null`, as JSON has no NaN).
+#[derive(Serialize)]
+struct ApiState<'a> {
+    quaternion: [f64; 4],
+    matrix: [[f64; 3]; 3],
+    euler: Euler,
+    axis_angle: AxisAngle,
+    gimbal_lock: GimbalLock,
+    backend: &'a str,
+    lab: Option<&'static str>,
+    camera: Camera,
+    msaa: u32,
+    lecture: bool,
+    embed: Option<&'static str>,
+    views: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+struct Euler {
+    seq: String,
+    degrees: [f64; 3],
+}
+
+#[derive(Serialize)]
+struct AxisAngle {
+    axis: [f64; 3],
+    degrees: f64,
+}
+
+#[derive(Serialize)]
+struct GimbalLock {
+    locked: bool,
+    margin_degrees: f64,
+}
+
+#[derive(Serialize)]
+struct Camera {
+    yaw_degrees: f64,
+    pitch_degrees: f64,
+    distance: f64,
+}
+
+/// The `rotlab.state()` object of `state` (whose views are `snapshot`) as JSON.
+#[must_use]
+pub fn state_json(state: &AppState, snapshot: &Snapshot, around: Surroundings<'_>) -> String {
+    let api = ApiState {
+        quaternion: snapshot.quaternion,
+        matrix: snapshot.matrix,
+        euler: Euler {
+            seq: snapshot.convention.name(),
+            degrees: snapshot.euler_degrees,
+        },
+        axis_angle: AxisAngle {
+            axis: snapshot.axis,
+            degrees: snapshot.angle_degrees,
+        },
+        gimbal_lock: GimbalLock {
+            locked: snapshot.near_gimbal_lock(),
+            margin_degrees: snapshot.gimbal.margin.to_degrees(),
+        },
+        backend: around.backend,
+        lab: state.lab().map(super::LabKind::name),
+        camera: Camera {
+            yaw_degrees: around.camera[0],
+            pitch_degrees: around.camera[1],
+            distance: around.camera[2],
+        },
+        msaa: around.msaa,
+        lecture: state.lecture(),
+        embed: state.embed().map(super::EmbedMode::name),
+        views: state.views().names(),
+    };
+    // Plain structs of numbers, strings and booleans: serialising them cannot fail.
+    serde_json::to_string(&api).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::LabKind;
+    use crate::state::{Edit, GivenEuler, Preset, Target};
+    use rotlab_core::EulerConvention;
+
+    fn json(state: &AppState) -> serde_json::Value {
+        let text = state_json(
+            state,
+            &state.snapshot(),
+            Surroundings {
+                backend: "webgl2",
+                camera: [30.0, 20.0, 6.5],
+                msaa: 4,
+            },
+        );
+        serde_json::from_str(&text).expect("valid JSON")
+    }
+
+    #[test]
+    fn every_documented_field_with_exact_numbers() {
+        let mut state = AppState::default();
+        state.apply(Edit::Preset(Preset {
+            rotation: Some(Target::Euler(GivenEuler {
+                convention: EulerConvention::NOTES_XYZ,
+                degrees: [30.0, 0.0, 0.0],
+            })),
+            convention: None,
+            lab: Some(Some(LabKind::TwoD)),
+        }));
+        let v = json(&state);
+        let keys: Vec<&str> = v
+            .as_object()
+            .expect("an object")
+            .keys()
+            .map(String::as_str)
+            .collect();
+        let mut want = [
+            "quaternion",
+            "matrix",
+            "euler",
+            "axis_angle",
+            "gimbal_lock",
+            "backend",
+            "lab",
+            "camera",
+            "msaa",
+            "lecture",
+            "embed",
+            "views",
+        ];
+        want.sort_unstable();
+        let mut keys = keys;
+        keys.sort_unstable();
+        assert_eq!(keys, want);
+        assert_eq!(v["euler"]["seq"], "xyz");
+        assert_eq!(v["euler"]["degrees"][0], 30.0);
+        assert_eq!(v["lab"], "2d");
+        assert_eq!(v["embed"], serde_json::Value::Null);
+        assert_eq!(v["gimbal_lock"]["locked"], false);
+        assert_eq!(v["camera"]["distance"], 6.5);
+        let w = state.world_from_body().wxyz()[0];
+        assert_eq!(v["quaternion"][0].as_f64(), Some(w), "every digit of w");
+        assert_eq!(v["views"].as_array().map(Vec::len), Some(7));
+    }
+
+    #[test]
+    fn near_lock_is_reported() {
+        let mut state = AppState::default();
+        state.apply_fragment("euler=xyz,17,89.5,11").expect("valid");
+        assert_eq!(json(&state)["gimbal_lock"]["locked"], true);
+        state.apply_fragment("euler=xyz,17,88,11").expect("valid");
+        assert_eq!(json(&state)["gimbal_lock"]["locked"], false);
+    }
+}

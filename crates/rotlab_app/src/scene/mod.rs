@@ -7,7 +7,7 @@
 //!
 //! World frame: right-handed, z up; the camera orbits the origin. The scene is rendered offscreen
 //! with 4× MSAA (none on a software rasteriser, see [`Msaa::Auto`]) and depth, then copied into
-//! egui's pass (see `gpu.rs`); text labels are painted by egui on top, projected with the same
+//! egui's pass (see `gpu`); text labels are painted by egui on top, projected with the same
 //! camera matrices.
 //!
 //! Layout: `content` (what is drawn, pure), `mesh` (shapes), `obj` (model reader), `camera`
@@ -128,7 +128,7 @@ pub fn passes_drawn(render_state: &egui_wgpu::RenderState) -> u64 {
 ///
 /// The fill is drawn by the scene renderer's flat pipeline instead of egui's: the same pixels,
 /// but on a software rasteriser egui's shader makes a full-window fill some 40× dearer (see
-/// `Backdrop` in `gpu.rs`). Needs [`init`]; without a renderer nothing is drawn.
+/// `Backdrop` in `gpu/backdrop.rs`). Needs [`init`]; without a renderer nothing is drawn.
 pub fn paint_backdrop(ctx: &egui::Context, color: egui::Color32) {
     let srgb = color.to_opaque().to_array().map(|c| f32::from(c) / 255.0);
     let rect = ctx.content_rect();

@@ -6,6 +6,7 @@ pub mod chrome;
 pub mod export;
 pub mod fonts;
 pub mod labs;
+pub mod palette;
 pub mod scene;
 pub mod state;
 pub mod ui;

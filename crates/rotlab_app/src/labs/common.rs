@@ -10,12 +10,7 @@ use crate::ui::fixed;
 const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 
 /// Colours of the compared methods / paths (sRGB).
-pub const COLORS: [Color32; 4] = [
-    Color32::from_rgb(242, 209, 107),
-    Color32::from_rgb(111, 214, 232),
-    Color32::from_rgb(255, 120, 150),
-    Color32::from_rgb(160, 230, 120),
-];
+pub const COLORS: [Color32; 4] = crate::palette::LAB_PATHS;
 
 /// The marked point whose path the labs draw: the aircraft's nose direction (body x) at radius 2.
 pub const MARKED_POINT: DVec3 = DVec3::new(2.0, 0.0, 0.0);

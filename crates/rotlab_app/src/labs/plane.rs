@@ -141,7 +141,7 @@ impl PlaneLab {
         let response = ui.allocate_rect(rect, egui::Sense::hover());
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "plane view"));
         let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, Color32::from_rgb(27, 29, 33));
+        painter.rect_filled(rect, 0.0, crate::palette::BACKGROUND);
         let center = rect.center();
         let unit = rect.width().min(rect.height()) * 0.36;
         let to_screen =

@@ -14,24 +14,11 @@ use rotlab_core::{Axis, DVec3, GimbalRing, Rotation};
 
 use super::SceneDesc;
 use super::mesh::Mesh;
-use super::obj::{self, Model, linear_from_srgb};
-
-/// Background colour of the viewport, sRGB (dark neutral, good on a projector).
-pub const BACKGROUND_SRGB: [f32; 3] = [0.106, 0.114, 0.129];
-
-/// Colours of the three Euler angles (sRGB hex), see [`super::ANGLE_COLORS`].
-pub const ANGLE_HEX: [u32; 3] = [0xe8_575a, 0x5c_b85c, 0x4a_90d9];
-/// Colours of the x, y, z body axes (sRGB hex): red, green, blue.
-const AXIS_HEX: [u32; 3] = [0xf0_4a4a, 0x4c_c44c, 0x4a_86f0];
-/// Paler versions for the fixed world axes.
-const WORLD_AXIS_HEX: [u32; 3] = [0xb0_7878, 0x78_a878, 0x78_94c0];
-/// The rotation axis and its angle arc.
-const ROTATION_AXIS_HEX: u32 = 0xf2_d16b;
-/// The probe vector v and its image T(v).
-const PROBE_HEX: u32 = 0x6f_d6e8;
-const IMAGE_HEX: u32 = 0xff_9a3d;
-/// The lost axis near gimbal lock.
-const LOST_AXIS_HEX: u32 = 0xff_5fd2;
+use super::obj::{self, Model};
+use crate::palette::{
+    ANGLE_HEX, AXIS_HEX, GRID_MAJOR_HEX, GRID_MINOR_HEX, IMAGE_HEX, LOST_AXIS_HEX, PROBE_HEX,
+    ROTATION_AXIS_HEX, WORLD_AXIS_HEX, rgba,
+};
 
 /// Length of the body axis arrows (x, y, z), reaching just past the aircraft.
 const BODY_AXIS_LENGTH: [f64; 3] = [1.75, 1.55, 1.3];
@@ -158,19 +145,6 @@ pub struct Label {
     pub color: u32,
 }
 
-/// Linear RGBA from an sRGB hex colour and an alpha.
-#[must_use]
-pub fn rgba(hex: u32, alpha: f32) -> [f32; 4] {
-    let [r, g, b] = srgb_from_hex(hex).map(linear_from_srgb);
-    [r, g, b, alpha]
-}
-
-/// sRGB components (0..1) of a hex colour `0xRRGGBB`.
-#[must_use]
-pub fn srgb_from_hex(hex: u32) -> [f32; 3] {
-    [(hex >> 16) & 0xff, (hex >> 8) & 0xff, hex & 0xff].map(|c| c as f32 / 255.0)
-}
-
 /// Mixes two linear colours: `t = 0` gives `a`.
 fn mix(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     std::array::from_fn(|i| a[i] + (b[i] - a[i]) * t)
@@ -241,8 +215,8 @@ fn ghost_mesh() -> Arc<Mesh> {
 }
 
 fn push_grid(mesh: &mut Mesh) {
-    let minor = rgba(0x30_353d, 1.0);
-    let major = rgba(0x42_4953, 1.0);
+    let minor = rgba(GRID_MINOR_HEX, 1.0);
+    let major = rgba(GRID_MAJOR_HEX, 1.0);
     let n = (GRID_HALF / GRID_STEP).round() as i32;
     for i in -n..=n {
         let t = i as f32 * GRID_STEP;
@@ -624,19 +598,6 @@ mod tests {
         let mut d = SceneDesc::new(r, EulerConvention::NOTES_XYZ);
         d.euler_angles = angles;
         d
-    }
-
-    #[test]
-    fn angle_colours_agree() {
-        for (hex, floats) in ANGLE_HEX.into_iter().zip(super::super::ANGLE_COLORS) {
-            let expected = srgb_from_hex(hex);
-            assert!(
-                floats
-                    .iter()
-                    .zip(expected)
-                    .all(|(a, b)| (a - b).abs() < 1e-6)
-            );
-        }
     }
 
     #[test]

@@ -25,19 +25,14 @@ use std::sync::Arc;
 use eframe::egui_wgpu;
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
+use crate::palette;
+
 /// The aircraft model (body frame: x forward, y left wing, z up), see `assets/aircraft.obj`.
 const AIRCRAFT_OBJ: &str = include_str!("../../../../assets/aircraft.obj");
 /// Its materials (sRGB `Kd` colours).
 const AIRCRAFT_MTL: &str = include_str!("../../../../assets/aircraft.mtl");
 
-/// Colours of the three Euler angles' gimbal rings, by angle index (α, β, γ), as **sRGB** components
-/// in 0..1 (`#e8575a`, `#5cb85c`, `#4a90d9`), so a panel can colour its sliders the same:
-/// `egui::Rgba::from_srgba_unmultiplied` or `Color32::from_rgb((c * 255.0) as u8, ..)`.
-pub const ANGLE_COLORS: [[f32; 3]; 3] = [
-    [232.0 / 255.0, 87.0 / 255.0, 90.0 / 255.0],
-    [92.0 / 255.0, 184.0 / 255.0, 92.0 / 255.0],
-    [74.0 / 255.0, 144.0 / 255.0, 217.0 / 255.0],
-];
+pub use crate::palette::ANGLE_COLORS;
 
 /// Everything the scene needs to draw one frame. Plain data, derived from the app state.
 #[derive(Clone, Debug)]
@@ -283,8 +278,7 @@ fn paint_labels(
         let Some(uv) = matrices.project(label.world) else {
             continue;
         };
-        let [r, g, b] = [16, 8, 0].map(|shift| (label.color >> shift) as u8);
-        let color = egui::Color32::from_rgb(r, g, b);
+        let color = palette::color32_from_hex(label.color);
         let galley = painter.layout_no_wrap(label.text.clone(), font.clone(), color);
         anchors.push((
             rect.min + egui::vec2(uv.x * rect.width(), uv.y * rect.height()),
@@ -293,7 +287,7 @@ fn paint_labels(
         shown.push((galley, color));
     }
     let centres = place_labels(&anchors, rect);
-    let shadow = egui::Color32::from_black_alpha(200);
+    let shadow = palette::LABEL_SHADOW;
     for ((galley, color), centre) in shown.into_iter().zip(centres) {
         let min = centre - galley.size() / 2.0;
         painter.galley_with_override_text_color(min + egui::vec2(1.0, 1.0), galley.clone(), shadow);

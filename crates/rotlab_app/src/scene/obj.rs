@@ -10,6 +10,11 @@ use std::fmt;
 
 use rotlab_core::DVec3;
 
+use crate::palette::{
+    FALLBACK_NOSE_LINEAR, FALLBACK_SIDE_LINEAR, FALLBACK_TOP_LINEAR, MODEL_DEFAULT_LINEAR,
+    linear_from_srgb,
+};
+
 /// One flat-coloured triangle in model coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Triangle {
@@ -43,9 +48,6 @@ impl fmt::Display for ObjError {
 
 impl std::error::Error for ObjError {}
 
-/// Colour of faces whose material is missing or unnamed (linear RGB, light grey).
-pub const DEFAULT_COLOR: [f32; 3] = [0.6, 0.6, 0.6];
-
 fn err(line: usize, message: impl Into<String>) -> ObjError {
     ObjError {
         line,
@@ -74,16 +76,6 @@ fn parse_floats<const N: usize>(
     Ok(out)
 }
 
-/// Converts one sRGB component (0..1) to linear.
-#[must_use]
-pub fn linear_from_srgb(c: f32) -> f32 {
-    if c <= 0.040_45 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
 /// Parses an MTL text into material name → linear RGB colour.
 ///
 /// # Errors
@@ -99,7 +91,7 @@ pub fn parse_mtl(text: &str) -> Result<HashMap<String, [f32; 3]>, ObjError> {
                 let name = words
                     .next()
                     .ok_or_else(|| err(line, "newmtl without a name"))?;
-                materials.insert(name.to_owned(), DEFAULT_COLOR);
+                materials.insert(name.to_owned(), MODEL_DEFAULT_LINEAR);
                 current = Some(name.to_owned());
             }
             Some("Kd") => {
@@ -143,7 +135,7 @@ fn vertex_ref(line: usize, word: &str, vertex_count: usize) -> Result<usize, Obj
 pub fn parse_obj(text: &str, materials: &HashMap<String, [f32; 3]>) -> Result<Model, ObjError> {
     let mut positions: Vec<DVec3> = Vec::new();
     let mut model = Model::default();
-    let mut color = DEFAULT_COLOR;
+    let mut color = MODEL_DEFAULT_LINEAR;
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         let mut words = raw.split_whitespace();
@@ -173,7 +165,7 @@ pub fn parse_obj(text: &str, materials: &HashMap<String, [f32; 3]>) -> Result<Mo
                     .copied()
                     .unwrap_or_else(|| {
                         log::warn!("aircraft.obj line {line}: unknown material, using grey");
-                        DEFAULT_COLOR
+                        MODEL_DEFAULT_LINEAR
                     });
             }
             _ => {}
@@ -196,13 +188,13 @@ pub fn fallback_box() -> Model {
             if i & 4 == 0 { -hz } else { hz },
         )
     };
-    let grey = [0.5, 0.52, 0.55];
+    let grey = FALLBACK_SIDE_LINEAR;
     let faces: [([usize; 4], [f32; 3]); 6] = [
-        ([1, 3, 7, 5], [1.0, 0.25, 0.01]),
+        ([1, 3, 7, 5], FALLBACK_NOSE_LINEAR),
         ([0, 4, 6, 2], grey),
         ([2, 6, 7, 3], grey),
         ([0, 1, 5, 4], grey),
-        ([4, 5, 7, 6], [0.8, 0.8, 0.8]),
+        ([4, 5, 7, 6], FALLBACK_TOP_LINEAR),
         ([0, 2, 3, 1], grey),
     ];
     let mut model = Model::default();

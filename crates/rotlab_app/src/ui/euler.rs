@@ -1,7 +1,7 @@
 //! Euler angles: the convention picker (all 24), three sliders with numeric entry, degrees or
 //! radians, and the gimbal-lock meter with its warning.
 
-use egui::{Color32, RichText};
+use egui::RichText;
 use rotlab_core::{EulerConvention, Rotation};
 
 use super::{ANGLE_NAMES, Held, PanelState, angle_text, caption, fixed};
@@ -185,9 +185,9 @@ fn gimbal_meter(ui: &mut egui::Ui, snapshot: &Snapshot, beta_degrees: f64, radia
     let fill = if locked {
         ui.visuals().error_fg_color
     } else if near {
-        Color32::from_rgb(230, 160, 30)
+        crate::palette::GIMBAL_NEAR
     } else {
-        Color32::from_rgb(60, 160, 80)
+        crate::palette::GIMBAL_CLEAR
     };
     #[expect(
         clippy::cast_possible_truncation,

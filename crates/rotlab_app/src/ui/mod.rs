@@ -390,17 +390,16 @@ fn label_cell(ui: &mut egui::Ui, text: RichText) -> egui::Response {
     .inner
 }
 
-/// Colours of the body axes x, y, z as the scene draws them, darker on a light background.
+/// Colours of the body axes x, y, z in the scene's hues, darker on a light background (see
+/// [`crate::palette::PANEL_AXIS_DARK`]).
 fn axis_colour(ui: &egui::Ui, i: usize) -> Color32 {
     let dark = ui.visuals().dark_mode;
-    match (i, dark) {
-        (0, true) => Color32::from_rgb(235, 90, 90),
-        (0, false) => Color32::from_rgb(180, 30, 30),
-        (1, true) => Color32::from_rgb(100, 205, 110),
-        (1, false) => Color32::from_rgb(30, 125, 40),
-        (_, true) => Color32::from_rgb(110, 150, 255),
-        (_, false) => Color32::from_rgb(30, 70, 200),
-    }
+    let colours = if dark {
+        crate::palette::PANEL_AXIS_DARK
+    } else {
+        crate::palette::PANEL_AXIS_LIGHT
+    };
+    colours[i.min(2)]
 }
 
 /// Three numbers as `(a, b, c)` with `decimals` decimals.

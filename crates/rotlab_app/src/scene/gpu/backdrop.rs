@@ -3,7 +3,7 @@
 use eframe::egui_wgpu::wgpu;
 
 use super::pipelines::{egui_pass_pipeline, uniform_buffer_layout};
-use crate::scene::obj::linear_from_srgb;
+use crate::palette::linear_from_srgb;
 
 /// The app's backdrop: one flat colour behind every panel, drawn by the cheapest pipeline there is
 /// (one triangle, no texture, no blending), so that egui does not have to fill the panels.

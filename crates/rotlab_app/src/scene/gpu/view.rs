@@ -6,9 +6,9 @@ use std::sync::Arc;
 use eframe::egui_wgpu::wgpu;
 
 use super::pipelines::{DEPTH_FORMAT, PLACEMENT_BYTES, Placement, SCENE_FORMAT, Uniforms};
-use crate::scene::content::{BACKGROUND_SRGB, Pass, SceneGeometry};
+use crate::palette::{BACKGROUND_SRGB, linear_from_srgb};
+use crate::scene::content::{Pass, SceneGeometry};
 use crate::scene::mesh::Mesh;
-use crate::scene::obj::linear_from_srgb;
 
 /// A vertex + index buffer pair that grows when a frame needs more room.
 struct MeshBuffers {

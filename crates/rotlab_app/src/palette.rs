@@ -1,0 +1,142 @@
+//! Every colour rotlab draws with: the scene's, the panel's and the labs', and the sRGB/linear
+//! conversions between the two encodings they come in.
+//!
+//! Scene colours are sRGB hex (`0xRRGGBB`), as a designer picks them and as the labels are
+//! painted; the GPU shades in linear space, so meshes get [`rgba`] of them. The panel and the
+//! labs paint with egui's `Color32`, which is sRGB too. Below scene, ui and labs: it imports
+//! nothing of the app.
+
+use egui::Color32;
+
+// The scene.
+
+/// Background colour of the viewport, sRGB (dark neutral, good on a projector).
+pub const BACKGROUND_SRGB: [f32; 3] = [0.106, 0.114, 0.129];
+/// [`BACKGROUND_SRGB`] in 8 bits, for a lab's 2D view that stands in for the scene.
+pub const BACKGROUND: Color32 = color32_from_srgb(BACKGROUND_SRGB);
+
+/// Colours of the three Euler angles (sRGB hex): their gimbal rings, labels and sliders.
+pub const ANGLE_HEX: [u32; 3] = [0xe8_575a, 0x5c_b85c, 0x4a_90d9];
+/// [`ANGLE_HEX`] as **sRGB** components in 0..1, so a panel can colour its sliders the same:
+/// `egui::Rgba::from_srgba_unmultiplied` or `Color32::from_rgb((c * 255.0) as u8, ..)`.
+pub const ANGLE_COLORS: [[f32; 3]; 3] = [
+    srgb_from_hex(ANGLE_HEX[0]),
+    srgb_from_hex(ANGLE_HEX[1]),
+    srgb_from_hex(ANGLE_HEX[2]),
+];
+/// Colours of the x, y, z body axes (sRGB hex): red, green, blue.
+pub const AXIS_HEX: [u32; 3] = [0xf0_4a4a, 0x4c_c44c, 0x4a_86f0];
+/// Paler versions for the fixed world axes.
+pub const WORLD_AXIS_HEX: [u32; 3] = [0xb0_7878, 0x78_a878, 0x78_94c0];
+/// The ground grid's minor and major lines.
+pub const GRID_MINOR_HEX: u32 = 0x30_353d;
+pub const GRID_MAJOR_HEX: u32 = 0x42_4953;
+/// The rotation axis and its angle arc.
+pub const ROTATION_AXIS_HEX: u32 = 0xf2_d16b;
+/// The probe vector v and its image T(v).
+pub const PROBE_HEX: u32 = 0x6f_d6e8;
+pub const IMAGE_HEX: u32 = 0xff_9a3d;
+/// The lost axis near gimbal lock.
+pub const LOST_AXIS_HEX: u32 = 0xff_5fd2;
+/// The shadow under a scene label, so it reads over any part.
+pub const LABEL_SHADOW: Color32 = Color32::from_black_alpha(200);
+
+/// Colour of model faces whose material is missing or unnamed (linear RGB, light grey).
+pub const MODEL_DEFAULT_LINEAR: [f32; 3] = [0.6, 0.6, 0.6];
+/// The box drawn when the aircraft model cannot be read (linear RGB): an orange nose (+x), a
+/// light top, grey elsewhere, so its orientation still shows.
+pub const FALLBACK_NOSE_LINEAR: [f32; 3] = [1.0, 0.25, 0.01];
+pub const FALLBACK_TOP_LINEAR: [f32; 3] = [0.8, 0.8, 0.8];
+pub const FALLBACK_SIDE_LINEAR: [f32; 3] = [0.5, 0.52, 0.55];
+
+// The panel.
+
+/// The body axes x, y, z as the panel writes them (the matrix's columns), on a dark and on a
+/// light background. The same hues as the scene's arrows ([`AXIS_HEX`]), but not their values:
+/// small text needs the lighter, less saturated dark-theme ones to stay readable, and the light
+/// theme needs darker ones. The panel's snapshots are drawn with these.
+pub const PANEL_AXIS_DARK: [Color32; 3] = [
+    Color32::from_rgb(235, 90, 90),
+    Color32::from_rgb(100, 205, 110),
+    Color32::from_rgb(110, 150, 255),
+];
+pub const PANEL_AXIS_LIGHT: [Color32; 3] = [
+    Color32::from_rgb(180, 30, 30),
+    Color32::from_rgb(30, 125, 40),
+    Color32::from_rgb(30, 70, 200),
+];
+/// The gimbal meter's bar: amber near a lock, green away from it (at the lock it takes the
+/// theme's error colour).
+pub const GIMBAL_NEAR: Color32 = Color32::from_rgb(230, 160, 30);
+pub const GIMBAL_CLEAR: Color32 = Color32::from_rgb(60, 160, 80);
+
+// The labs.
+
+/// Colours of the compared methods / paths (sRGB). The first two are the scene's rotation axis
+/// and probe colours, so a lab's first path matches what the scene draws.
+pub const LAB_PATHS: [Color32; 4] = [
+    color32_from_hex(ROTATION_AXIS_HEX),
+    color32_from_hex(PROBE_HEX),
+    Color32::from_rgb(255, 120, 150),
+    Color32::from_rgb(160, 230, 120),
+];
+
+// Conversions.
+
+/// sRGB components (0..1) of a hex colour `0xRRGGBB`.
+#[must_use]
+pub const fn srgb_from_hex(hex: u32) -> [f32; 3] {
+    [
+        ((hex >> 16) & 0xff) as f32 / 255.0,
+        ((hex >> 8) & 0xff) as f32 / 255.0,
+        (hex & 0xff) as f32 / 255.0,
+    ]
+}
+
+/// egui's colour of a hex colour `0xRRGGBB` (both sRGB, opaque).
+#[must_use]
+pub const fn color32_from_hex(hex: u32) -> Color32 {
+    Color32::from_rgb((hex >> 16) as u8, (hex >> 8) as u8, hex as u8)
+}
+
+/// egui's colour of sRGB components in 0..1, rounded to the nearest 8-bit value.
+#[expect(
+    clippy::cast_sign_loss,
+    reason = "components in 0..1 round into 0..=255"
+)]
+const fn color32_from_srgb([r, g, b]: [f32; 3]) -> Color32 {
+    Color32::from_rgb(
+        (r * 255.0 + 0.5) as u8,
+        (g * 255.0 + 0.5) as u8,
+        (b * 255.0 + 0.5) as u8,
+    )
+}
+
+/// Converts one sRGB component (0..1) to linear.
+#[must_use]
+pub fn linear_from_srgb(c: f32) -> f32 {
+    if c <= 0.040_45 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Linear RGBA from an sRGB hex colour and an alpha.
+#[must_use]
+pub fn rgba(hex: u32, alpha: f32) -> [f32; 4] {
+    let [r, g, b] = srgb_from_hex(hex).map(linear_from_srgb);
+    [r, g, b, alpha]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_8_bit_forms_are_the_colours_they_stand_for() {
+        assert_eq!(BACKGROUND, Color32::from_rgb(27, 29, 33));
+        assert_eq!(LAB_PATHS[0], Color32::from_rgb(242, 209, 107));
+        assert_eq!(ANGLE_COLORS[0], [232.0 / 255.0, 87.0 / 255.0, 90.0 / 255.0]);
+    }
+}

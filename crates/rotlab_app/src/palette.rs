@@ -51,16 +51,17 @@ pub const FALLBACK_SIDE_LINEAR: [f32; 3] = [0.5, 0.52, 0.55];
 
 // The panel.
 
-/// The body axes x, y, z as the panel writes them (the matrix's columns), on a dark and on a
-/// light background. The same hues as the scene's arrows ([`AXIS_HEX`]), but not their values:
-/// small text needs the lighter, less saturated dark-theme ones to stay readable, and the light
-/// theme needs darker ones. The panel's snapshots are drawn with these.
-pub const PANEL_AXIS_DARK: [Color32; 3] = [
-    Color32::from_rgb(235, 90, 90),
-    Color32::from_rgb(100, 205, 110),
-    Color32::from_rgb(110, 150, 255),
+/// The scene's body axes x, y, z ([`AXIS_HEX`]) for egui: the panel writes the matrix's columns
+/// in them on a dark background, where they keep a contrast of 4.7:1 or more against egui's
+/// panel fill (grey 27).
+pub const AXIS: [Color32; 3] = [
+    color32_from_hex(AXIS_HEX[0]),
+    color32_from_hex(AXIS_HEX[1]),
+    color32_from_hex(AXIS_HEX[2]),
 ];
-pub const PANEL_AXIS_LIGHT: [Color32; 3] = [
+/// [`AXIS`] darkened for a light background: on egui's light panel fill (grey 248) the scene's
+/// own colours reach only 2.1–3.4:1, these 4.9–7.2:1.
+pub const AXIS_ON_LIGHT: [Color32; 3] = [
     Color32::from_rgb(180, 30, 30),
     Color32::from_rgb(30, 125, 40),
     Color32::from_rgb(30, 70, 200),

@@ -390,14 +390,13 @@ fn label_cell(ui: &mut egui::Ui, text: RichText) -> egui::Response {
     .inner
 }
 
-/// Colours of the body axes x, y, z in the scene's hues, darker on a light background (see
-/// [`crate::palette::PANEL_AXIS_DARK`]).
+/// Colours of the body axes x, y, z as the scene draws them, darker on a light background.
 fn axis_colour(ui: &egui::Ui, i: usize) -> Color32 {
     let dark = ui.visuals().dark_mode;
     let colours = if dark {
-        crate::palette::PANEL_AXIS_DARK
+        crate::palette::AXIS
     } else {
-        crate::palette::PANEL_AXIS_LIGHT
+        crate::palette::AXIS_ON_LIGHT
     };
     colours[i.min(2)]
 }

@@ -156,8 +156,19 @@ mod tests {
         assert_eq!(v["embed"], serde_json::Value::Null);
         assert_eq!(v["gimbal_lock"]["locked"], false);
         assert_eq!(v["camera"]["distance"], 6.5);
+        // Every digit: the shortest text that reads back as the same f64 (serde_json's own
+        // parser is not exact in the last bit without its float_roundtrip feature).
         let w = state.world_from_body().wxyz()[0];
-        assert_eq!(v["quaternion"][0].as_f64(), Some(w), "every digit of w");
+        let text = state_json(
+            &state,
+            &state.snapshot(),
+            Surroundings {
+                backend: "webgl2",
+                camera: [0.0; 3],
+                msaa: 1,
+            },
+        );
+        assert!(text.contains(&format!("\"quaternion\":[{w:?},")), "{text}");
         assert_eq!(v["views"].as_array().map(Vec::len), Some(7));
     }
 

@@ -1,67 +1,13 @@
-//! Euler angles in the 24 `SciPy` conventions, and gimbal lock.
+//! Euler angles in the 24 `SciPy` conventions, gimbal lock, and the
+//! conversions of [`Rotation`] to and from them.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 
-use glam::{DQuat, DVec3};
+use glam::DQuat;
 
-use crate::rotation::elementary_quat;
+use crate::axis::{Axis, elementary_quat};
 use crate::{Rotation, RotationError};
-
-/// A coordinate axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Axis {
-    /// The x axis, `(1, 0, 0)`.
-    X,
-    /// The y axis, `(0, 1, 0)`.
-    Y,
-    /// The z axis, `(0, 0, 1)`.
-    Z,
-}
-
-impl Axis {
-    /// The three axes in order x, y, z.
-    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
-
-    /// The unit vector along the axis.
-    #[must_use]
-    pub fn unit(self) -> DVec3 {
-        match self {
-            Axis::X => DVec3::X,
-            Axis::Y => DVec3::Y,
-            Axis::Z => DVec3::Z,
-        }
-    }
-
-    /// `'x'`, `'y'` or `'z'`.
-    #[must_use]
-    pub fn letter(self) -> char {
-        match self {
-            Axis::X => 'x',
-            Axis::Y => 'y',
-            Axis::Z => 'z',
-        }
-    }
-
-    /// 0, 1 or 2.
-    #[must_use]
-    pub fn index(self) -> usize {
-        match self {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        }
-    }
-
-    fn from_letter(c: char) -> Option<Axis> {
-        match c.to_ascii_lowercase() {
-            'x' => Some(Axis::X),
-            'y' => Some(Axis::Y),
-            'z' => Some(Axis::Z),
-            _ => None,
-        }
-    }
-}
 
 /// An Euler-angle convention, named as in `SciPy`'s `Rotation.from_euler`.
 ///
@@ -372,8 +318,43 @@ impl Surviving {
     }
 }
 
+/// Conversions between rotations and Euler angles.
+impl Rotation {
+    /// From Euler angles (radians) in the given convention.
+    ///
+    /// # Errors
+    ///
+    /// If an angle is not finite.
+    ///
+    /// ```
+    /// use rotlab_core::{EulerConvention, Rotation};
+    /// let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])?;
+    /// let h = 15f64.to_radians();
+    /// let want = [h.cos(), h.sin(), 0.0, 0.0];
+    /// assert!(r.wxyz().iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub fn from_euler(conv: EulerConvention, angles: [f64; 3]) -> Result<Rotation, RotationError> {
+        if angles.iter().any(|a| !a.is_finite()) {
+            return Err(RotationError::new(format!(
+                "Euler angles must be finite numbers, got ({}, {}, {})",
+                angles[0], angles[1], angles[2]
+            )));
+        }
+        Ok(compose(conv, angles))
+    }
+
+    /// The Euler angles in the given convention, with a gimbal-lock report.
+    /// See [`EulerConvention`] for ranges.
+    #[inline]
+    #[must_use]
+    pub fn to_euler(&self, conv: EulerConvention) -> EulerAngles {
+        decompose(self.quat(), conv)
+    }
+}
+
 /// `from_euler` without the finiteness check.
-pub(crate) fn compose(conv: EulerConvention, angles: [f64; 3]) -> Rotation {
+fn compose(conv: EulerConvention, angles: [f64; 3]) -> Rotation {
     let q = |i: usize| elementary_quat(conv.axes[i], angles[i]);
     let product = if conv.intrinsic {
         q(0) * q(1) * q(2)
@@ -406,7 +387,7 @@ fn wrap(a: f64) -> f64 {
 /// Bernardes & Viollet (2022), as in `SciPy`'s `_compute_euler_from_quat`,
 /// without a threshold: the half sum and half difference are used whenever
 /// both are defined, and the lock branch is taken only when one is not.
-pub(crate) fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
+fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
     let seq = conv.extrinsic_sequence();
     let (i, j) = (seq[0].index(), seq[1].index());
     let proper = seq[0] == seq[2];

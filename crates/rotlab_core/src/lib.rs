@@ -111,6 +111,7 @@
 #![warn(missing_docs)]
 
 pub mod align;
+mod axis;
 mod conjugation;
 mod eigen;
 mod error;
@@ -122,9 +123,10 @@ mod rotation;
 mod rotation2;
 pub mod text;
 
+pub use axis::Axis;
 pub use conjugation::Conjugation;
 pub use error::RotationError;
-pub use euler::{Axis, EulerAngles, EulerConvention, GimbalReport, GimbalRing, Surviving};
+pub use euler::{EulerAngles, EulerConvention, GimbalReport, GimbalRing, Surviving};
 pub use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
 pub use matrix::{MATRIX_TOLERANCE, MatrixCheck, matrix_check, nearest_rotation};
 pub use random::{SplitMix64, random_rotation};

@@ -5,7 +5,7 @@ use std::ops::Mul;
 use glam::{DMat3, DQuat, DVec3};
 
 use crate::RotationError;
-use crate::euler::{Axis, EulerAngles, EulerConvention};
+use crate::axis::{Axis, elementary_quat};
 use crate::matrix::{shepperd, validate};
 
 /// A rotation of ℝ³, stored as a unit quaternion `q = w + xi + yj + zk`.
@@ -310,38 +310,6 @@ impl Rotation {
         Rotation(elementary_quat(axis, angle))
     }
 
-    /// From Euler angles (radians) in the given convention.
-    ///
-    /// # Errors
-    ///
-    /// If an angle is not finite.
-    ///
-    /// ```
-    /// use rotlab_core::{EulerConvention, Rotation};
-    /// let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])?;
-    /// let h = 15f64.to_radians();
-    /// let want = [h.cos(), h.sin(), 0.0, 0.0];
-    /// assert!(r.wxyz().iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12));
-    /// # Ok::<(), rotlab_core::RotationError>(())
-    /// ```
-    pub fn from_euler(conv: EulerConvention, angles: [f64; 3]) -> Result<Rotation, RotationError> {
-        if angles.iter().any(|a| !a.is_finite()) {
-            return Err(RotationError::new(format!(
-                "Euler angles must be finite numbers, got ({}, {}, {})",
-                angles[0], angles[1], angles[2]
-            )));
-        }
-        Ok(crate::euler::compose(conv, angles))
-    }
-
-    /// The Euler angles in the given convention, with a gimbal-lock report.
-    /// See [`EulerConvention`] for ranges.
-    #[inline]
-    #[must_use]
-    pub fn to_euler(&self, conv: EulerConvention) -> EulerAngles {
-        crate::euler::decompose(self.0, conv)
-    }
-
     /// Rotates `v`: `v' = q v q⁻¹ = v + 2w(b×v) + 2b×(b×v)`.
     #[inline]
     #[must_use]
@@ -516,16 +484,6 @@ impl Rotation {
         let q = self.canonical().0;
         let half = DQuat::from_xyzw(q.x, q.y, q.z, 1.0 + q.w);
         Rotation(half * (1.0 / half.length()))
-    }
-}
-
-/// `cos(θ/2) + e sin(θ/2)` for the coordinate axis `e`.
-pub(crate) fn elementary_quat(axis: Axis, angle: f64) -> DQuat {
-    let (s, c) = (0.5 * angle).sin_cos();
-    match axis {
-        Axis::X => DQuat::from_xyzw(s, 0.0, 0.0, c),
-        Axis::Y => DQuat::from_xyzw(0.0, s, 0.0, c),
-        Axis::Z => DQuat::from_xyzw(0.0, 0.0, s, c),
     }
 }
 

@@ -20,7 +20,8 @@ use crate::{Rotation, RotationError};
 ///
 /// [`Rotation::to_euler`] returns the first and third angles in `(−π, π]`
 /// and the middle one in `[−π/2, π/2]` (Tait-Bryan, three different axes) or
-/// `[0, π]` (proper Euler, first axis = third axis).
+/// `[0, π]` (proper Euler, first axis = third axis); see
+/// [`EulerConvention::angle_range`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct EulerConvention {
     /// The three axes, in the order of the name.
@@ -67,8 +68,6 @@ const fn all_conventions() -> [EulerConvention; 24] {
     out
 }
 
-const GREEK: [char; 3] = ['α', 'β', 'γ'];
-
 impl EulerConvention {
     /// The notes' x-y-z rotation: extrinsic `"xyz"`, `R = Z(γ)·Y(β)·X(α)`,
     /// whose product the notes write out in full:
@@ -93,6 +92,19 @@ impl EulerConvention {
     /// yzx, zxy, zyx`, then the 6 proper `xyx, xzx, yxy, yzy, zxz, zyz`), then
     /// the same 12 intrinsic.
     pub const ALL: [EulerConvention; 24] = all_conventions();
+
+    /// The Greek names of the three angles: angle `i` is
+    /// `ANGLE_NAMES[i]` and belongs to letter `i` of the name, in every
+    /// convention.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::ANGLE_NAMES, ["α", "β", "γ"]);
+    /// // α turns about the first letter, also in intrinsic ZYX (R = Rz(α)·Ry(β)·Rx(γ)):
+    /// assert_eq!(EulerConvention::parse("ZYX")?.formula(), "R = Rz(α)·Ry(β)·Rx(γ)");
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub const ANGLE_NAMES: [&'static str; 3] = ["α", "β", "γ"];
 
     /// Parses a `SciPy` name such as `"xyz"` or `"ZXZ"`.
     ///
@@ -162,6 +174,67 @@ impl EulerConvention {
         self.axes[0] == self.axes[2]
     }
 
+    /// The range of angle `i` (0, 1 or 2) in radians, as
+    /// [`Rotation::to_euler`] returns it: the middle angle in `[−π/2, π/2]`
+    /// (Tait-Bryan) or `[0, π]` (proper Euler), the first and third in
+    /// `(−π, π]`, given as `(−π, π)` (only the upper end is ever returned).
+    ///
+    /// # Panics
+    ///
+    /// If `i > 2`.
+    ///
+    /// ```
+    /// use rotlab_core::{EulerConvention, Rotation};
+    /// use std::f64::consts::{FRAC_PI_2, PI};
+    /// let xyz = EulerConvention::NOTES_XYZ;
+    /// assert_eq!(xyz.angle_range(0), (-PI, PI));
+    /// assert_eq!(xyz.angle_range(1), (-FRAC_PI_2, FRAC_PI_2));
+    /// let zxz = EulerConvention::parse("zxz")?;
+    /// assert_eq!(zxz.angle_range(1), (0.0, PI));
+    /// // The angles to_euler returns lie in these ranges:
+    /// let e = Rotation::from_euler(zxz, [3.0, -0.5, 4.0])?.to_euler(zxz);
+    /// for (i, a) in e.angles.into_iter().enumerate() {
+    ///     let (lo, hi) = zxz.angle_range(i);
+    ///     assert!(lo <= a && a <= hi);
+    /// }
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn angle_range(&self, i: usize) -> (f64, f64) {
+        self.range_in(i, std::f64::consts::PI)
+    }
+
+    /// [`EulerConvention::angle_range`] in degrees: the middle angle in
+    /// `[−90°, 90°]` (Tait-Bryan) or `[0°, 180°]` (proper Euler), the first
+    /// and third in `(−180°, 180°]`, given as `(−180, 180)`. The ends are
+    /// exact, so a value can be compared with them.
+    ///
+    /// # Panics
+    ///
+    /// If `i > 2`.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::NOTES_XYZ.angle_range_degrees(1), (-90.0, 90.0));
+    /// assert_eq!(EulerConvention::parse("ZXZ")?.angle_range_degrees(1), (0.0, 180.0));
+    /// assert_eq!(EulerConvention::parse("ZXZ")?.angle_range_degrees(2), (-180.0, 180.0));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn angle_range_degrees(&self, i: usize) -> (f64, f64) {
+        self.range_in(i, 180.0)
+    }
+
+    /// The range of angle `i` with a half turn measuring `half_turn`.
+    fn range_in(self, i: usize, half_turn: f64) -> (f64, f64) {
+        assert!(i < 3, "angle index {i}: a convention has angles 0, 1 and 2");
+        match (i, self.is_proper()) {
+            (1, false) => (-0.5 * half_turn, 0.5 * half_turn),
+            (1, true) => (0.0, half_turn),
+            _ => (-half_turn, half_turn),
+        }
+    }
+
     /// The matrix product, with α, β, γ the first, second and third angle
     /// (α belongs to the first letter): `"R = Rz(γ)·Ry(β)·Rx(α)"` for `"xyz"`,
     /// `"R = Rx(α)·Ry(β)·Rz(γ)"` for `"XYZ"`.
@@ -174,7 +247,7 @@ impl EulerConvention {
     /// ```
     #[must_use]
     pub fn formula(&self) -> String {
-        let factor = |i: usize| format!("R{}({})", self.axes[i].letter(), GREEK[i]);
+        let factor = |i: usize| format!("R{}({})", self.axes[i].letter(), Self::ANGLE_NAMES[i]);
         let order: [usize; 3] = if self.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
         let factors: Vec<String> = order.iter().map(|&i| factor(i)).collect();
         format!("R = {}", factors.join("·"))

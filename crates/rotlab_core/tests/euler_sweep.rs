@@ -5,7 +5,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use rotlab_core::{Axis, DMat3, DQuat, DVec3, EulerConvention, Rotation, SplitMix64};
+use rotlab_core::{
+    Axis, DMat3, DQuat, DVec3, EulerConvention, Rotation, SplitMix64, random_rotation,
+};
 
 const EPS: f64 = f64::EPSILON;
 
@@ -151,6 +153,39 @@ fn identity_and_axis_turns() {
                 let r = Rotation::from_axis_angle(axis, angle).unwrap();
                 let back = Rotation::from_euler(conv, r.to_euler(conv).angles).unwrap();
                 assert!(back.approx_eq(&r, 4.0 * EPS), "{conv} {axis} {angle}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_angle_lies_in_the_stated_range() {
+    let mut rng = SplitMix64::new(18);
+    for conv in EulerConvention::ALL {
+        let mut rotations: Vec<Rotation> = (0..500).map(|_| random_rotation(&mut rng)).collect();
+        for middle in middle_angles(conv, &mut rng) {
+            for outer in [-PI, -FRAC_PI_2, 0.0, FRAC_PI_2, PI] {
+                rotations.push(Rotation::from_euler(conv, [outer, middle, -outer]).unwrap());
+                rotations.push(Rotation::from_euler(conv, [outer, middle, outer]).unwrap());
+            }
+        }
+        for axis in Axis::ALL {
+            for t in [-PI, -1.0, 0.0, 1.0, PI] {
+                rotations.push(Rotation::elementary(axis, t));
+            }
+        }
+        for r in rotations {
+            for (sign, r) in [(1, r), (-1, r.negated())] {
+                let e = r.to_euler(conv);
+                for (i, a) in e.angles.into_iter().enumerate() {
+                    let (lo, hi) = conv.angle_range(i);
+                    let (lo_deg, hi_deg) = conv.angle_range_degrees(i);
+                    assert!(lo <= a && a <= hi, "{conv} angle {i} = {a} ({sign}q)");
+                    if i != 1 {
+                        assert!(a > lo, "{conv} angle {i} = {a}: −π is excluded");
+                    }
+                    assert!(lo_deg <= a.to_degrees() && a.to_degrees() <= hi_deg);
+                }
             }
         }
     }

@@ -6,8 +6,6 @@ use rotlab_core::{DMat3, DVec3, EulerConvention, Rotation};
 
 use crate::scene::{self, OrbitCamera, SceneDesc};
 use crate::ui::fixed;
-/// Greek names of the three Euler angles (angle i belongs to letter i).
-const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 
 /// Colours of the compared methods / paths (sRGB).
 pub const COLORS: [Color32; 4] = [
@@ -50,7 +48,7 @@ pub fn euler_sliders(
             changed |= ui
                 .add(
                     egui::Slider::new(value, range)
-                        .text(format!("{id_salt} {}", ANGLE_NAMES[i]))
+                        .text(format!("{id_salt} {}", EulerConvention::ANGLE_NAMES[i]))
                         .suffix("°")
                         .max_decimals(3)
                         // Edits only: `Always` re-rounds the shown value to 3 decimals every

@@ -9,9 +9,6 @@ use super::common::{self, Player};
 use crate::scene::{ANGLE_COLORS, OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
-/// Greek names of the angles, by index.
-const GREEK: [&str; 3] = ["α", "β", "γ"];
-
 /// One elementary factor of `R = F₁·F₂·F₃`: an axis and the index of the angle it turns by.
 #[derive(Clone, Copy, Debug)]
 struct Factor {
@@ -129,7 +126,7 @@ impl EulerLab {
                 k + 1,
                 if k == 0 { "" } else { "new " },
                 axis_name(f.axis, true),
-                GREEK[f.angle_index],
+                EulerConvention::ANGLE_NAMES[f.angle_index],
                 self.degrees[f.angle_index]
             ));
         }
@@ -139,7 +136,7 @@ impl EulerLab {
                 "{}. about the world's {} by {} = {:.1}°",
                 k + 1,
                 axis_name(f.axis, false),
-                GREEK[f.angle_index],
+                EulerConvention::ANGLE_NAMES[f.angle_index],
                 self.degrees[f.angle_index]
             ));
         }
@@ -223,7 +220,10 @@ impl EulerLab {
                 axis * 2.6,
                 color,
                 3.0,
-                &format!("{name} ({})", GREEK[factor.angle_index]),
+                &format!(
+                    "{name} ({})",
+                    EulerConvention::ANGLE_NAMES[factor.angle_index]
+                ),
             );
             overlay.caption(
                 0,
@@ -231,7 +231,7 @@ impl EulerLab {
                     "step {} of 3: {:.0}% of {} = {:.1}° about {} {name}",
                     step + 1,
                     progress(time, step) * 100.0,
-                    GREEK[factor.angle_index],
+                    EulerConvention::ANGLE_NAMES[factor.angle_index],
                     self.degrees[factor.angle_index],
                     if is_intrinsic {
                         "the body's"

@@ -10,7 +10,7 @@
 use std::sync::{Arc, OnceLock};
 
 use glam::{Mat3, Vec3};
-use rotlab_core::{Axis, DVec3, GimbalRing, Rotation};
+use rotlab_core::{Axis, DVec3, EulerConvention, GimbalRing, Rotation};
 
 use super::SceneDesc;
 use super::mesh::Mesh;
@@ -369,7 +369,7 @@ fn push_gimbal(
             // With its value: a bare "γ" reads like "y" in egui's default font.
             text: format!(
                 "{} = {:.0}°",
-                ["α", "β", "γ"][ring.angle_index],
+                EulerConvention::ANGLE_NAMES[ring.angle_index],
                 desc.euler_angles[ring.angle_index].to_degrees()
             ),
             color: ANGLE_HEX[ring.angle_index],
@@ -616,7 +616,6 @@ pub fn build(desc: &SceneDesc, previous: Option<&SceneGeometry>) -> (SceneGeomet
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rotlab_core::EulerConvention;
 
     fn desc(angles_deg: [f64; 3]) -> SceneDesc {
         let angles = angles_deg.map(f64::to_radians);

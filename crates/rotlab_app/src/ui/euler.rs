@@ -4,7 +4,7 @@
 use egui::{Color32, RichText};
 use rotlab_core::{EulerConvention, Rotation};
 
-use super::{ANGLE_NAMES, Held, PanelState, angle_text, caption, fixed};
+use super::{Held, PanelState, angle_text, caption, fixed};
 use crate::state::{Edit, GIMBAL_WARNING, Snapshot};
 
 /// Below this distance (degrees) from a lock the meter turns amber and explains what is coming.
@@ -23,17 +23,6 @@ pub fn convention_choice_label(conv: EulerConvention) -> String {
     format!("{}   {}", conv.name(), conv.formula())
 }
 
-/// The range in degrees of angle `i` in `conv`, as the core returns it: the middle angle in
-/// [−90°, 90°] (Tait-Bryan) or [0°, 180°] (proper Euler), the others in (−180°, 180°].
-#[must_use]
-pub fn angle_range_degrees(conv: EulerConvention, i: usize) -> (f64, f64) {
-    match (i, conv.is_proper()) {
-        (1, false) => (-90.0, 90.0),
-        (1, true) => (0.0, 180.0),
-        _ => (-180.0, 180.0),
-    }
-}
-
 pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelState) -> Option<Edit> {
     let conv = snapshot.convention;
     let mut edit = convention_picker(ui, conv);
@@ -50,7 +39,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
     let slider_width = (ui.available_width() - 180.0).clamp(100.0, 320.0);
     ui.spacing_mut().slider_width = slider_width;
     for (i, value) in degrees.iter_mut().enumerate() {
-        let (lo, hi) = angle_range_degrees(conv, i);
+        let (lo, hi) = conv.angle_range_degrees(i);
         let (mut shown, range, suffix, decimals) = if radians {
             (
                 value.to_radians(),
@@ -68,7 +57,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
             .horizontal(|ui| {
                 let response = ui.add(
                     egui::Slider::new(&mut shown, range)
-                        .text(ANGLE_NAMES[i])
+                        .text(EulerConvention::ANGLE_NAMES[i])
                         .suffix(suffix)
                         // Display only: a rounding or clamping slider would rewrite the
                         // derived angles every frame and so nudge the rotation.
@@ -81,7 +70,7 @@ pub(super) fn show(ui: &mut egui::Ui, snapshot: &Snapshot, panel: &mut PanelStat
             .inner
             .on_hover_text(format!(
                 "{}: the turn about the {frame} {axis} axis; drag, or click the number to type",
-                ANGLE_NAMES[i]
+                EulerConvention::ANGLE_NAMES[i]
             ));
         if response.changed() && shown != before {
             *value = if radians { shown.to_degrees() } else { shown };
@@ -260,7 +249,7 @@ mod tests {
         assert_eq!(lock_value(zxz, 1.0), 0.0);
         assert_eq!(lock_value(zxz, 179.0), 180.0);
         for conv in EulerConvention::ALL {
-            let (lo, hi) = angle_range_degrees(conv, 1);
+            let (lo, hi) = conv.angle_range_degrees(1);
             assert_eq!(lock_value(conv, lo), lo);
             assert_eq!(lock_value(conv, hi), hi);
         }

@@ -14,15 +14,12 @@ mod paste;
 mod quaternion;
 
 pub use copy::{CopyFormat, copy_formats};
-pub use euler::{angle_range_degrees, convention_choice_label};
+pub use euler::convention_choice_label;
 
 use egui::{Color32, RichText, TextStyle};
 use rotlab_core::Rotation;
 
 use crate::state::{AppState, Edit, EmbedMode, PanelView, Snapshot};
-
-/// Greek names of the three Euler angles; angle i belongs to the i-th letter of the convention.
-pub const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
 
 /// Transient state of the views: the numbers of the view being edited and the notices they show.
 #[derive(Debug, Default)]

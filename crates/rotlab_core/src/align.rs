@@ -1,13 +1,11 @@
 //! The rotation that best takes one set of vectors to another (Wahba's
 //! problem), as `SciPy`'s `Rotation.align_vectors(a=after, b=before)`.
 
-use std::fmt;
-
 use glam::{DMat3, DQuat, DVec3};
 
-use crate::Rotation;
 use crate::matrix::maximise_trace;
 use crate::rotation::robust_length;
+use crate::{Rotation, RotationError};
 
 /// Directions closer than this (sine of the angle between them) count as
 /// lying on one line.
@@ -47,26 +45,6 @@ pub struct Alignment {
     pub rssd: f64,
 }
 
-/// Why no rotation could be determined.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct AlignError(String);
-
-impl AlignError {
-    /// The human-readable message.
-    #[must_use]
-    pub fn message(&self) -> &str {
-        &self.0
-    }
-}
-
-impl fmt::Display for AlignError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for AlignError {}
-
 /// The rotation `R` minimising `Σ wᵢ‖afterᵢ − R·beforeᵢ‖²` (vectors are not
 /// normalised, so longer vectors count more, as in `SciPy`).
 ///
@@ -91,18 +69,18 @@ impl std::error::Error for AlignError {}
 ///     .to_vec();
 /// let found = align_vectors(&pairs)?;
 /// assert!(found.rotation.approx_eq(&r, 1e-14) && found.rms < 1e-14);
-/// # Ok::<(), rotlab_core::align::AlignError>(())
+/// # Ok::<(), rotlab_core::RotationError>(())
 /// ```
-pub fn align_vectors(pairs: &[VectorPair]) -> Result<Alignment, AlignError> {
+pub fn align_vectors(pairs: &[VectorPair]) -> Result<Alignment, RotationError> {
     if pairs.is_empty() {
-        return Err(AlignError("no vector pairs given".into()));
+        return Err(RotationError::alignment("no vector pairs given"));
     }
     for (i, p) in pairs.iter().enumerate() {
         check_pair(i + 1, p)?;
     }
     let used: Vec<VectorPair> = pairs.iter().copied().filter(|p| p.weight > 0.0).collect();
     let rotation = match used.as_slice() {
-        [] => return Err(AlignError("all weights are zero".into())),
+        [] => return Err(RotationError::alignment("all weights are zero")),
         [one] => shortest_arc(one.before, one.after),
         _ => {
             check_spread(used.iter().map(|p| p.before), "before")?;
@@ -122,21 +100,21 @@ pub fn align_vectors(pairs: &[VectorPair]) -> Result<Alignment, AlignError> {
     })
 }
 
-fn check_pair(n: usize, p: &VectorPair) -> Result<(), AlignError> {
+fn check_pair(n: usize, p: &VectorPair) -> Result<(), RotationError> {
     if !(p.before.is_finite() && p.after.is_finite() && p.weight.is_finite()) {
-        return Err(AlignError(format!(
+        return Err(RotationError::alignment(format!(
             "pair {n}: vectors and weight must be finite numbers"
         )));
     }
     if p.weight < 0.0 {
-        return Err(AlignError(format!(
+        return Err(RotationError::alignment(format!(
             "pair {n}: weight must be ≥ 0, got {}",
             p.weight
         )));
     }
     for (name, v) in [("before", p.before), ("after", p.after)] {
         if v == DVec3::ZERO {
-            return Err(AlignError(format!(
+            return Err(RotationError::alignment(format!(
                 "pair {n}: the {name} vector is zero and has no direction"
             )));
         }
@@ -145,14 +123,14 @@ fn check_pair(n: usize, p: &VectorPair) -> Result<(), AlignError> {
 }
 
 /// Errors if all the vectors are parallel or antiparallel.
-fn check_spread(vectors: impl Iterator<Item = DVec3>, name: &str) -> Result<(), AlignError> {
+fn check_spread(vectors: impl Iterator<Item = DVec3>, name: &str) -> Result<(), RotationError> {
     let units: Vec<DVec3> = vectors.map(unit).collect();
     let reference = units[0];
     if units
         .iter()
         .all(|u| robust_length(u.cross(reference)) <= COLLINEAR_SINE)
     {
-        return Err(AlignError(format!(
+        return Err(RotationError::alignment(format!(
             "all {name} vectors lie on one line, so the rotation about that line is undetermined"
         )));
     }

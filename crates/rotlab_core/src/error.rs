@@ -1,22 +1,80 @@
-//! The error type of fallible rotation constructors.
+//! The one error type of the core: fallible constructors, conventions, text
+//! and alignment.
 
 use std::fmt;
 
-/// Why an input could not be turned into a rotation (or a convention).
+/// Why an input could not be turned into a rotation (or a convention), or a
+/// piece of text could not be read, or vector pairs determine no rotation.
 ///
 /// The [`Display`](fmt::Display) text is a complete, human-readable sentence
 /// fragment such as `zero quaternion has no direction`; the app shows it as is.
+/// [`RotationError::kind`] says which sort of input was wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RotationError {
+    kind: ErrorKind,
     message: String,
 }
 
+/// Which sort of input a [`RotationError`] is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// A number, vector, quaternion, matrix or convention name that gives no
+    /// rotation (also when it came from text: `q: zero quaternion has no
+    /// direction`).
+    Value,
+    /// Text that could not be read: not a number, the wrong count, a repeated
+    /// or missing key.
+    Text,
+    /// Vector pairs from which [`align_vectors`](crate::align::align_vectors)
+    /// can determine no rotation.
+    Alignment,
+}
+
 impl RotationError {
-    /// An error with the given message.
-    pub(crate) fn new(message: impl Into<String>) -> Self {
+    /// A [`ErrorKind::Value`] error with the given message.
+    pub(crate) fn value(message: impl Into<String>) -> Self {
+        Self::new(ErrorKind::Value, message)
+    }
+
+    /// A [`ErrorKind::Text`] error with the given message.
+    pub(crate) fn text(message: impl Into<String>) -> Self {
+        Self::new(ErrorKind::Text, message)
+    }
+
+    /// A [`ErrorKind::Alignment`] error with the given message.
+    pub(crate) fn alignment(message: impl Into<String>) -> Self {
+        Self::new(ErrorKind::Alignment, message)
+    }
+
+    fn new(kind: ErrorKind, message: impl Into<String>) -> Self {
         Self {
+            kind,
             message: message.into(),
         }
+    }
+
+    /// The same error, its message prefixed with the fragment key it is
+    /// about: `q: expected 4 numbers, got 3`.
+    pub(crate) fn in_key(self, key: &str) -> Self {
+        Self {
+            kind: self.kind,
+            message: format!("{key}: {}", self.message),
+        }
+    }
+
+    /// Which sort of input was wrong.
+    ///
+    /// ```
+    /// use rotlab_core::{ErrorKind, Rotation, text};
+    /// let zero = Rotation::from_quat_wxyz([0.0; 4]).unwrap_err();
+    /// assert_eq!(zero.kind(), ErrorKind::Value);
+    /// let short = text::parse_fragment("q=1,0,0").unwrap_err();
+    /// assert_eq!(short.kind(), ErrorKind::Text);
+    /// ```
+    #[must_use]
+    pub fn kind(&self) -> ErrorKind {
+        self.kind
     }
 
     /// The human-readable message (the same text as `Display`).

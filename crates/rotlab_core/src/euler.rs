@@ -123,7 +123,7 @@ impl EulerConvention {
     /// ```
     pub fn parse(s: &str) -> Result<EulerConvention, RotationError> {
         let unknown = || {
-            RotationError::new(format!(
+            RotationError::value(format!(
                 "unknown convention {} (use three letters from x, y, z, e.g. xyz or ZYX)",
                 crate::error::quoted(s)
             ))
@@ -138,12 +138,12 @@ impl EulerConvention {
         }
         let upper = letters.iter().filter(|c| c.is_ascii_uppercase()).count();
         if upper != 0 && upper != 3 {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "convention '{s}' mixes cases: use all lowercase (extrinsic, e.g. xyz) or all uppercase (intrinsic, e.g. XYZ)"
             )));
         }
         if axes[0] == axes[1] || axes[1] == axes[2] {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "convention '{s}' turns about the same axis twice in a row; adjacent letters must differ"
             )));
         }
@@ -409,7 +409,7 @@ impl Rotation {
     /// ```
     pub fn from_euler(conv: EulerConvention, angles: [f64; 3]) -> Result<Rotation, RotationError> {
         if angles.iter().any(|a| !a.is_finite()) {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "Euler angles must be finite numbers, got ({}, {}, {})",
                 angles[0], angles[1], angles[2]
             )));

@@ -108,7 +108,7 @@ impl Spline {
     /// If `keys` is empty.
     pub fn new(keys: &[Rotation]) -> Result<Spline, RotationError> {
         let Some(first) = keys.first() else {
-            return Err(RotationError::new("a spline needs at least one keyframe"));
+            return Err(RotationError::value("a spline needs at least one keyframe"));
         };
         let mut signed = vec![*first];
         for k in &keys[1..] {
@@ -192,7 +192,9 @@ fn slerp_raw(a: &Rotation, b: &Rotation, t: f64) -> Rotation {
 /// ```
 pub fn mean(rotations: &[Rotation]) -> Result<Rotation, RotationError> {
     if rotations.is_empty() {
-        return Err(RotationError::new("the mean of no rotations is undefined"));
+        return Err(RotationError::value(
+            "the mean of no rotations is undefined",
+        ));
     }
     let mut m = [[0.0; 4]; 4];
     for r in rotations {

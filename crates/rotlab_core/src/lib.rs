@@ -125,7 +125,7 @@ pub mod text;
 
 pub use axis::Axis;
 pub use conjugation::Conjugation;
-pub use error::RotationError;
+pub use error::{ErrorKind, RotationError};
 pub use euler::{EulerAngles, EulerConvention, GimbalReport, GimbalRing, Surviving};
 pub use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
 pub use matrix::{MATRIX_TOLERANCE, MatrixCheck, matrix_check, nearest_rotation};

@@ -63,12 +63,14 @@ pub(crate) fn validate(m: DMat3) -> Result<(), RotationError> {
         return Ok(());
     }
     if !check.finite {
-        return Err(RotationError::new("matrix entries must be finite numbers"));
+        return Err(RotationError::value(
+            "matrix entries must be finite numbers",
+        ));
     }
     let det = format_significant(check.det, 3);
     let orth = format_significant(check.orthogonality_error, 3);
     let orthogonal = check.orthogonality_error <= MATRIX_TOLERANCE;
-    Err(RotationError::new(if check.det < 0.0 && orthogonal {
+    Err(RotationError::value(if check.det < 0.0 && orthogonal {
         format!("not a rotation: det = {det} (a reflection)")
     } else if check.det < 0.0 {
         format!(
@@ -171,7 +173,9 @@ pub(crate) fn maximise_trace(m: DMat3) -> Rotation {
 /// ```
 pub fn nearest_rotation(m: DMat3) -> Result<(Rotation, f64), RotationError> {
     if !m.is_finite() {
-        return Err(RotationError::new("matrix entries must be finite numbers"));
+        return Err(RotationError::value(
+            "matrix entries must be finite numbers",
+        ));
     }
     let scale = m
         .to_cols_array()

@@ -40,7 +40,7 @@ const UNIT_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 /// [`UNIT_TOLERANCE`]).
 fn normalised(q: DQuat) -> Result<DQuat, RotationError> {
     if !q.is_finite() {
-        return Err(RotationError::new(format!(
+        return Err(RotationError::value(format!(
             "quaternion components must be finite numbers, got ({}, {}, {}, {})",
             q.w, q.x, q.y, q.z
         )));
@@ -51,7 +51,7 @@ fn normalised(q: DQuat) -> Result<DQuat, RotationError> {
     }
     let largest = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
     if largest == 0.0 {
-        return Err(RotationError::new("zero quaternion has no direction"));
+        return Err(RotationError::value("zero quaternion has no direction"));
     }
     // Rescale first so that the squared norm neither overflows nor underflows.
     let q = if n2.is_finite() && n2 > 1e-200 {
@@ -225,14 +225,16 @@ impl Rotation {
     /// If `axis` is zero or not finite, or `angle` is not finite.
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Rotation, RotationError> {
         if !axis.is_finite() {
-            return Err(RotationError::new("axis components must be finite numbers"));
+            return Err(RotationError::value(
+                "axis components must be finite numbers",
+            ));
         }
         if !angle.is_finite() {
-            return Err(RotationError::new("angle must be a finite number"));
+            return Err(RotationError::value("angle must be a finite number"));
         }
         let largest = axis.abs().max_element();
         if largest == 0.0 {
-            return Err(RotationError::new("zero axis has no direction"));
+            return Err(RotationError::value("zero axis has no direction"));
         }
         let unit = (axis / largest).normalize();
         let (s, c) = (0.5 * angle).sin_cos();
@@ -267,7 +269,7 @@ impl Rotation {
     pub fn from_rotation_vector(v: DVec3) -> Result<Rotation, RotationError> {
         let theta = robust_length(v);
         if !theta.is_finite() {
-            return Err(RotationError::new("rotation vector must be finite"));
+            return Err(RotationError::value("rotation vector must be finite"));
         }
         let half = 0.5 * theta;
         let s = 0.5 * sinc(half);
@@ -408,7 +410,7 @@ impl Rotation {
     pub fn exp(v: DVec3) -> Result<Rotation, RotationError> {
         let alpha = robust_length(v);
         if !alpha.is_finite() {
-            return Err(RotationError::new("exponent must be a finite vector"));
+            return Err(RotationError::value("exponent must be a finite vector"));
         }
         let s = sinc(alpha);
         Ok(Self::from_unit(DQuat::from_xyzw(

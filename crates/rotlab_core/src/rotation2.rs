@@ -80,13 +80,13 @@ impl Rotation2 {
     /// If it is zero (`zero complex number has no direction`) or not finite.
     pub fn from_complex(re: f64, im: f64) -> Result<Rotation2, RotationError> {
         if !(re.is_finite() && im.is_finite()) {
-            return Err(RotationError::new(
+            return Err(RotationError::value(
                 "complex number components must be finite numbers",
             ));
         }
         let n = re.hypot(im);
         if n == 0.0 {
-            return Err(RotationError::new("zero complex number has no direction"));
+            return Err(RotationError::value("zero complex number has no direction"));
         }
         if (n - 1.0).abs() <= 2.0 * f64::EPSILON {
             return Ok(Rotation2 { re, im });
@@ -131,7 +131,9 @@ impl Rotation2 {
     /// `‖MᵀM − I‖ > MATRIX_TOLERANCE`.
     pub fn from_matrix(m: DMat2) -> Result<Rotation2, RotationError> {
         if !m.is_finite() {
-            return Err(RotationError::new("matrix entries must be finite numbers"));
+            return Err(RotationError::value(
+                "matrix entries must be finite numbers",
+            ));
         }
         let det = m.determinant();
         let gram = m.transpose() * m - DMat2::IDENTITY;
@@ -142,13 +144,13 @@ impl Rotation2 {
             .sum::<f64>()
             .sqrt();
         if det < 0.0 {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "not a rotation: det = {} (a reflection)",
                 format_significant(det, 3)
             )));
         }
         if orth > MATRIX_TOLERANCE {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "not a rotation: the columns are not orthonormal (‖MᵀM − I‖ = {}, tolerance {MATRIX_TOLERANCE:e}), det = {}",
                 format_significant(orth, 3),
                 format_significant(det, 3)

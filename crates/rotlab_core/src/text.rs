@@ -1,43 +1,13 @@
 //! Reading and writing rotations as text: the URL fragment (also used by the
 //! JS API `rotlab.set(fragment)`) and pasted numbers.
 //!
-//! Nothing here panics, whatever the input; every failure is a [`TextError`]
+//! Nothing here panics, whatever the input; every failure is a [`RotationError`]
 //! saying what was wrong.
-
-use std::fmt;
 
 use glam::{DMat3, DVec3};
 
 use crate::error::quoted;
-use crate::{EulerConvention, Rotation};
-
-/// Why a piece of text could not be read.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct TextError(String);
-
-impl TextError {
-    fn new(message: impl Into<String>) -> Self {
-        Self(message.into())
-    }
-
-    /// The human-readable message, e.g. `q: expected 4 numbers, got 3`.
-    #[must_use]
-    pub fn message(&self) -> &str {
-        &self.0
-    }
-
-    fn in_key(self, key: &str) -> Self {
-        Self(format!("{key}: {}", self.0))
-    }
-}
-
-impl fmt::Display for TextError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for TextError {}
+use crate::{EulerConvention, Rotation, RotationError};
 
 /// What a URL fragment asked for.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -88,9 +58,9 @@ pub enum QuatOrder {
 /// assert_eq!(spec.other, vec![("lab".to_string(), "gimbal".to_string())]);
 /// let err = parse_fragment("q=1,0,0").unwrap_err();
 /// assert_eq!(err.message(), "q: expected 4 numbers, got 3");
-/// # Ok::<(), rotlab_core::text::TextError>(())
+/// # Ok::<(), rotlab_core::RotationError>(())
 /// ```
-pub fn parse_fragment(s: &str) -> Result<FragmentSpec, TextError> {
+pub fn parse_fragment(s: &str) -> Result<FragmentSpec, RotationError> {
     let s = s.strip_prefix('#').unwrap_or(s);
     let mut raw = RawFragment::default();
     let mut spec = FragmentSpec::default();
@@ -110,7 +80,7 @@ pub fn parse_fragment(s: &str) -> Result<FragmentSpec, TextError> {
             }
         };
         if slot.is_some() {
-            return Err(TextError::new(format!("{key} given more than once")));
+            return Err(RotationError::text(format!("{key} given more than once")));
         }
         *slot = Some(value);
     }
@@ -137,7 +107,7 @@ struct RawFragment {
 }
 
 impl RawFragment {
-    fn check_one_rotation(&self) -> Result<(), TextError> {
+    fn check_one_rotation(&self) -> Result<(), RotationError> {
         let given: Vec<&str> = [
             ("q", self.q.is_some()),
             ("m", self.m.is_some()),
@@ -149,20 +119,20 @@ impl RawFragment {
         .collect();
         if given.len() > 1 {
             let (last, rest) = given.split_last().unwrap_or((&"", &[]));
-            return Err(TextError::new(format!(
+            return Err(RotationError::text(format!(
                 "more than one rotation given ({} and {last})",
                 rest.join(", ")
             )));
         }
         match (&self.axis, &self.angle) {
-            (Some(_), None) => Err(TextError::new("axis: also give angle= (degrees)")),
-            (None, Some(_)) => Err(TextError::new("angle: also give axis= (x,y,z)")),
+            (Some(_), None) => Err(RotationError::text("axis: also give angle= (degrees)")),
+            (None, Some(_)) => Err(RotationError::text("angle: also give axis= (x,y,z)")),
             _ => Ok(()),
         }
     }
 
     /// The rotation (at most one is present), and the convention `euler=` named.
-    fn rotation(&self) -> Result<(Option<Rotation>, Option<EulerConvention>), TextError> {
+    fn rotation(&self) -> Result<(Option<Rotation>, Option<EulerConvention>), RotationError> {
         if let Some(v) = &self.q {
             return Ok((Some(quaternion_value(v).map_err(|e| e.in_key("q"))?), None));
         }
@@ -178,65 +148,65 @@ impl RawFragment {
                 .map_err(|e| e.in_key("axis"))?;
             let angle = single_number(angle).map_err(|e| e.in_key("angle"))?;
             let r = Rotation::from_axis_angle(DVec3::from_array(axis), angle.to_radians())
-                .map_err(|e| TextError::new(e.to_string()).in_key("axis"))?;
+                .map_err(|e| e.in_key("axis"))?;
             return Ok((Some(r), None));
         }
         Ok((None, None))
     }
 }
 
-fn quaternion_value(v: &str) -> Result<Rotation, TextError> {
+fn quaternion_value(v: &str) -> Result<Rotation, RotationError> {
     let q = exactly::<4>(&comma_numbers(v)?)?;
-    Rotation::from_quat_wxyz(q).map_err(|e| TextError::new(e.to_string()))
+    Rotation::from_quat_wxyz(q)
 }
 
-fn matrix_value(v: &str) -> Result<Rotation, TextError> {
+fn matrix_value(v: &str) -> Result<Rotation, RotationError> {
     rotation_from_rows(exactly::<9>(&comma_numbers(v)?)?)
 }
 
-fn euler_value(v: &str) -> Result<(Rotation, EulerConvention), TextError> {
+fn euler_value(v: &str) -> Result<(Rotation, EulerConvention), RotationError> {
     let (name, rest) = v.split_once(',').unwrap_or((v, ""));
     let conv = parse_convention(name)?;
     let angles = comma_numbers(rest)?;
     if angles.len() != 3 {
-        return Err(TextError::new(format!(
+        return Err(RotationError::text(format!(
             "expected a convention and 3 angles in degrees, got {} angles",
             angles.len()
         )));
     }
     let radians = [angles[0], angles[1], angles[2]].map(f64::to_radians);
-    let r = Rotation::from_euler(conv, radians).map_err(|e| TextError::new(e.to_string()))?;
+    let r = Rotation::from_euler(conv, radians)?;
     Ok((r, conv))
 }
 
-fn parse_convention(name: &str) -> Result<EulerConvention, TextError> {
-    EulerConvention::parse(name.trim()).map_err(|e| TextError::new(e.to_string()))
+fn parse_convention(name: &str) -> Result<EulerConvention, RotationError> {
+    EulerConvention::parse(name.trim())
 }
 
-fn rotation_from_rows(m: [f64; 9]) -> Result<Rotation, TextError> {
+fn rotation_from_rows(m: [f64; 9]) -> Result<Rotation, RotationError> {
     let matrix = DMat3::from_cols_array(&m).transpose();
-    Rotation::from_matrix(matrix).map_err(|e| TextError::new(e.to_string()))
+    Rotation::from_matrix(matrix)
 }
 
-fn exactly<const N: usize>(numbers: &[f64]) -> Result<[f64; N], TextError> {
+fn exactly<const N: usize>(numbers: &[f64]) -> Result<[f64; N], RotationError> {
     numbers
         .try_into()
-        .map_err(|_| TextError::new(format!("expected {N} numbers, got {}", numbers.len())))
+        .map_err(|_| RotationError::text(format!("expected {N} numbers, got {}", numbers.len())))
 }
 
 /// A comma-separated list; the empty string is the empty list.
-fn comma_numbers(v: &str) -> Result<Vec<f64>, TextError> {
+fn comma_numbers(v: &str) -> Result<Vec<f64>, RotationError> {
     if v.trim().is_empty() {
         return Ok(Vec::new());
     }
     v.split(',').map(parse_finite).collect()
 }
 
-fn single_number(v: &str) -> Result<f64, TextError> {
+fn single_number(v: &str) -> Result<f64, RotationError> {
     let numbers = comma_numbers(v)?;
     match numbers.as_slice() {
         [x] => Ok(*x),
-        _ => Err(TextError::new(format!(
+        _ => Err(RotationError::text(format!(
             "expected 1 number, got {}",
             numbers.len()
         ))),
@@ -244,20 +214,23 @@ fn single_number(v: &str) -> Result<f64, TextError> {
 }
 
 /// One finite number, surrounding whitespace allowed.
-fn parse_finite(token: &str) -> Result<f64, TextError> {
+fn parse_finite(token: &str) -> Result<f64, RotationError> {
     let t = token.trim();
     if t.is_empty() {
-        return Err(TextError::new(
+        return Err(RotationError::text(
             "a number is missing (two separators in a row)",
         ));
     }
     match t.parse::<f64>() {
         Ok(x) if x.is_finite() => Ok(x),
-        Ok(_) => Err(TextError::new(format!(
+        Ok(_) => Err(RotationError::text(format!(
             "{} is not a finite number (infinite, NaN, or too large for f64)",
             quoted(t)
         ))),
-        Err(_) => Err(TextError::new(format!("{} is not a number", quoted(t)))),
+        Err(_) => Err(RotationError::text(format!(
+            "{} is not a number",
+            quoted(t)
+        ))),
     }
 }
 
@@ -333,9 +306,9 @@ fn shortest(x: f64) -> String {
 /// assert_eq!(parse_numbers("np.array([[1, 0], [0, 1e-3]])")?, vec![1.0, 0.0, 0.0, 1e-3]);
 /// assert_eq!(parse_numbers("0.5; -2\n3")?, vec![0.5, -2.0, 3.0]);
 /// assert!(parse_numbers("1, inf").is_err());
-/// # Ok::<(), rotlab_core::text::TextError>(())
+/// # Ok::<(), rotlab_core::RotationError>(())
 /// ```
-pub fn parse_numbers(s: &str) -> Result<Vec<f64>, TextError> {
+pub fn parse_numbers(s: &str) -> Result<Vec<f64>, RotationError> {
     let is_separator = |c: char| c.is_whitespace() || ",;[](){}".contains(c);
     s.split(is_separator)
         .filter(|t| !t.is_empty() && !is_wrapper_word(t))
@@ -362,15 +335,15 @@ fn is_wrapper_word(token: &str) -> bool {
 /// use rotlab_core::text::{parse_quaternion, QuatOrder};
 /// let r = parse_quaternion("[0, 0, 0, 1]", QuatOrder::Xyzw)?;
 /// assert_eq!(r.wxyz(), [1.0, 0.0, 0.0, 0.0]);
-/// # Ok::<(), rotlab_core::text::TextError>(())
+/// # Ok::<(), rotlab_core::RotationError>(())
 /// ```
-pub fn parse_quaternion(s: &str, order: QuatOrder) -> Result<Rotation, TextError> {
+pub fn parse_quaternion(s: &str, order: QuatOrder) -> Result<Rotation, RotationError> {
     let q = exactly::<4>(&parse_numbers(s)?)?;
     let wxyz = match order {
         QuatOrder::Wxyz => q,
         QuatOrder::Xyzw => [q[3], q[0], q[1], q[2]],
     };
-    Rotation::from_quat_wxyz(wxyz).map_err(|e| TextError::new(e.to_string()))
+    Rotation::from_quat_wxyz(wxyz)
 }
 
 /// A pasted rotation matrix: nine numbers, row-major.
@@ -379,6 +352,6 @@ pub fn parse_quaternion(s: &str, order: QuatOrder) -> Result<Rotation, TextError
 ///
 /// If there are not exactly nine numbers, or the matrix is not a rotation
 /// (see [`Rotation::from_matrix`]).
-pub fn parse_matrix(s: &str) -> Result<Rotation, TextError> {
+pub fn parse_matrix(s: &str) -> Result<Rotation, RotationError> {
     rotation_from_rows(exactly::<9>(&parse_numbers(s)?)?)
 }

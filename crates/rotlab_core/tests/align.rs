@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use rotlab_core::align::{VectorPair, align_vectors};
-use rotlab_core::{DVec3, Rotation, SplitMix64, random_rotation};
+use rotlab_core::{DVec3, ErrorKind, Rotation, SplitMix64, random_rotation};
 
 fn random_vector(rng: &mut SplitMix64) -> DVec3 {
     DVec3::new(
@@ -105,4 +105,6 @@ fn degenerate_input_is_explained() {
         "{}",
         msg(&collinear)
     );
+    let kind = align_vectors(&collinear).unwrap_err().kind();
+    assert_eq!(kind, ErrorKind::Alignment);
 }

@@ -13,7 +13,10 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
 
-use rotlab_core::{DMat3, DQuat, EulerConvention, Rotation, SplitMix64};
+use rotlab_core::{EulerConvention, Rotation, SplitMix64};
+
+#[path = "../tests/support/mod.rs"]
+mod support;
 
 const SAMPLES: usize = 2000;
 const COLUMNS: [(&str, Option<f64>); 6] = [
@@ -24,21 +27,6 @@ const COLUMNS: [(&str, Option<f64>); 6] = [
     ("1e-12", Some(1e-12)),
     ("exact", Some(0.0)),
 ];
-
-fn quat_error(a: DQuat, b: DQuat) -> f64 {
-    let d = |q: DQuat| {
-        let e = a - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b).min(d(-b))
-}
-
-fn matrix_error(a: DMat3, b: DMat3) -> f64 {
-    (a - b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0, |m, x| m.max(x.abs()))
-}
 
 /// A middle angle: uniform in range, or `distance` inside a lock (either side).
 fn middle(conv: EulerConvention, distance: Option<f64>, rng: &mut SplitMix64) -> f64 {
@@ -72,7 +60,7 @@ fn cell(conv: EulerConvention, distance: Option<f64>, rng: &mut SplitMix64) -> (
             continue;
         };
         let back = Rotation::from_euler(conv, r.to_euler(conv).angles).unwrap_or_default();
-        wq = wq.max(quat_error(r.quat(), back.quat()) / f64::EPSILON);
+        wq = wq.max(r.max_abs_diff(&back) / f64::EPSILON);
         let m = r.to_matrix();
         let Ok(from_m) = Rotation::from_matrix(m) else {
             continue;
@@ -80,7 +68,7 @@ fn cell(conv: EulerConvention, distance: Option<f64>, rng: &mut SplitMix64) -> (
         let m_back = Rotation::from_euler(conv, from_m.to_euler(conv).angles)
             .unwrap_or_default()
             .to_matrix();
-        wm = wm.max(matrix_error(m, m_back) / f64::EPSILON);
+        wm = wm.max(support::matrix_error(m, m_back) / f64::EPSILON);
     }
     (wq, wm)
 }

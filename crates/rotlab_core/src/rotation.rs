@@ -353,14 +353,33 @@ impl Rotation {
     }
 
     /// Whether the two are the same rotation up to `tol` in every quaternion
-    /// component, after choosing the nearer sign of `other`.
+    /// component, after choosing the nearer sign of `other`
+    /// (`self.max_abs_diff(other) <= tol`).
     #[must_use]
     pub fn approx_eq(&self, other: &Rotation, tol: f64) -> bool {
-        let close = |q: DQuat| {
+        self.max_abs_diff(other) <= tol
+    }
+
+    /// The largest absolute difference of the quaternion components
+    /// `(w, x, y, z)`, with the sign of `other` chosen nearer to `self` (as
+    /// `q` and `−q` are the same rotation): 0 for the same rotation, either
+    /// sign. Tests measure accuracy with it in multiples of `f64::EPSILON`.
+    ///
+    /// ```
+    /// use rotlab_core::{Axis, Rotation};
+    /// let r = Rotation::elementary(Axis::X, 0.5);
+    /// assert_eq!(r.max_abs_diff(&r.negated()), 0.0);
+    /// // A turn 1e-9 rad further changes x = sin(θ/2) by about cos(0.25)·0.5e-9:
+    /// let d = r.max_abs_diff(&Rotation::elementary(Axis::X, 0.5 + 1e-9));
+    /// assert!((d - 0.25f64.cos() * 0.5e-9).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn max_abs_diff(&self, other: &Rotation) -> f64 {
+        let largest = |q: DQuat| {
             let d = self.0 - q;
-            d.x.abs().max(d.y.abs()).max(d.z.abs()).max(d.w.abs()) <= tol
+            d.x.abs().max(d.y.abs()).max(d.z.abs()).max(d.w.abs())
         };
-        close(other.0) || close(-other.0)
+        largest(other.0).min(largest(-other.0))
     }
 
     /// The notes' polar form `q = cos α + u sin α` of the stored quaternion

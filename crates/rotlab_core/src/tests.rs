@@ -12,22 +12,9 @@ use crate::{
     matrix_check, nearest_rotation, random_rotation,
 };
 
-const EPS: f64 = f64::EPSILON;
-
-fn quat_error(a: &Rotation, b: &Rotation) -> f64 {
-    let d = |q: DQuat| {
-        let e = a.quat() - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b.quat()).min(d(-b.quat()))
-}
-
-fn matrix_error(a: DMat3, b: DMat3) -> f64 {
-    (a - b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0, |m, x| m.max(x.abs()))
-}
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::EPS;
 
 fn rows(m: [[f64; 3]; 3]) -> DMat3 {
     DMat3::from_cols_array_2d(&m).transpose()
@@ -139,7 +126,7 @@ fn shepperd_round_trips_every_branch() {
     }
     for r in cases {
         let back = Rotation::from_matrix(r.to_matrix()).unwrap();
-        assert!(quat_error(&r, &back) <= 4.0 * EPS, "{r:?} -> {back:?}");
+        assert!(r.max_abs_diff(&back) <= 4.0 * EPS, "{r:?} -> {back:?}");
     }
 }
 
@@ -188,7 +175,7 @@ fn tiny_angles_survive_axis_angle_and_rotation_vectors() {
         let v = r.to_rotation_vector();
         assert!(((v - axis * angle) / angle).length() < 4.0 * EPS);
         let same = Rotation::from_axis_angle(axis, angle).unwrap();
-        assert!(quat_error(&r, &same) <= EPS);
+        assert!(r.max_abs_diff(&same) <= EPS);
     }
     assert_eq!(
         Rotation::from_rotation_vector(DVec3::ZERO).unwrap(),
@@ -203,10 +190,10 @@ fn rotation_vectors_round_trip() {
     for _ in 0..2000 {
         let r = random_rotation(&mut rng);
         let back = Rotation::from_rotation_vector(r.to_rotation_vector()).unwrap();
-        assert!(quat_error(&r, &back) <= 4.0 * EPS);
+        assert!(r.max_abs_diff(&back) <= 4.0 * EPS);
         let (axis, angle) = r.to_axis_angle();
         assert!((0.0..=PI).contains(&angle));
-        assert!(quat_error(&r, &Rotation::from_axis_angle(axis, angle).unwrap()) <= 4.0 * EPS);
+        assert!(r.max_abs_diff(&Rotation::from_axis_angle(axis, angle).unwrap()) <= 4.0 * EPS);
     }
 }
 
@@ -215,7 +202,9 @@ fn composition_order_matches_matrices() {
     let mut rng = SplitMix64::new(5);
     for _ in 0..200 {
         let (s, t) = (random_rotation(&mut rng), random_rotation(&mut rng));
-        assert!(matrix_error((s * t).to_matrix(), s.to_matrix() * t.to_matrix()) < 8.0 * EPS);
+        assert!(
+            support::matrix_error((s * t).to_matrix(), s.to_matrix() * t.to_matrix()) < 8.0 * EPS
+        );
         assert_eq!(s * t, s.after(&t));
         let v = DVec3::new(
             rng.range(-1.0, 1.0),
@@ -270,11 +259,11 @@ fn notes_xyz_matrix_product() {
         [sg * cb, sg * sb * sa + cg * ca, sg * sb * ca - cg * sa],
         [-sb, cb * sa, cb * ca],
     ]);
-    assert!(matrix_error(m, want) < 8.0 * EPS);
+    assert!(support::matrix_error(m, want) < 8.0 * EPS);
     let z = Rotation::elementary(Axis::Z, c).to_matrix();
     let y = Rotation::elementary(Axis::Y, b).to_matrix();
     let x = Rotation::elementary(Axis::X, a).to_matrix();
-    assert!(matrix_error(m, z * y * x) < 8.0 * EPS);
+    assert!(support::matrix_error(m, z * y * x) < 8.0 * EPS);
 }
 
 #[test]
@@ -287,7 +276,9 @@ fn notes_elementary_matrices() {
         (Axis::Z, [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]),
     ];
     for (axis, m) in cases {
-        assert!(matrix_error(Rotation::elementary(axis, t).to_matrix(), rows(m)) < 4.0 * EPS);
+        assert!(
+            support::matrix_error(Rotation::elementary(axis, t).to_matrix(), rows(m)) < 4.0 * EPS
+        );
     }
 }
 
@@ -324,11 +315,11 @@ fn notes_gimbal_locked_matrix_depends_only_on_gamma_plus_minus_alpha() {
         let m = Rotation::from_euler(EulerConvention::NOTES_XYZ, [a, beta, c])
             .unwrap()
             .to_matrix();
-        assert!(matrix_error(m, want) < 8.0 * EPS);
+        assert!(support::matrix_error(m, want) < 8.0 * EPS);
         let shifted =
             Rotation::from_euler(EulerConvention::NOTES_XYZ, [a + 0.5, beta, c - sign * 0.5])
                 .unwrap();
-        assert!(matrix_error(shifted.to_matrix(), want) < 8.0 * EPS);
+        assert!(support::matrix_error(shifted.to_matrix(), want) < 8.0 * EPS);
     }
 }
 
@@ -338,7 +329,7 @@ fn notes_thirty_degrees_about_x() {
         Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0]).unwrap();
     let h = 15f64.to_radians();
     let want = Rotation::from_quat_wxyz([h.cos(), h.sin(), 0.0, 0.0]).unwrap();
-    assert!(quat_error(&r, &want) < 1e-12);
+    assert!(r.max_abs_diff(&want) < 1e-12);
 }
 
 // ---- Euler conventions ----
@@ -459,7 +450,10 @@ fn check_round_trip(conv: EulerConvention, angles: [f64; 3]) -> (f64, f64) {
     let m_back = Rotation::from_euler(conv, from_m.to_euler(conv).angles)
         .unwrap()
         .to_matrix();
-    (quat_error(&r, &back) / EPS, matrix_error(m, m_back) / EPS)
+    (
+        r.max_abs_diff(&back) / EPS,
+        support::matrix_error(m, m_back) / EPS,
+    )
 }
 
 #[test]
@@ -538,7 +532,7 @@ fn exact_lock_is_reported_with_third_angle_zero() {
                 assert_eq!(e.gimbal.margin, 0.0);
                 assert_eq!(e.angles[2], 0.0);
                 let back = Rotation::from_euler(conv, e.angles).unwrap();
-                assert!(quat_error(&r, &back) <= 4.0 * EPS, "{conv}: {:?}", e.angles);
+                assert!(r.max_abs_diff(&back) <= 4.0 * EPS, "{conv}: {:?}", e.angles);
             }
         }
     }
@@ -639,7 +633,7 @@ fn nearest_rotation_recovers_and_corrects() {
     for _ in 0..200 {
         let r = random_rotation(&mut rng);
         let (got, dist) = nearest_rotation(r.to_matrix()).unwrap();
-        assert!(quat_error(&got, &r) < 8.0 * EPS && dist < 1e-14);
+        assert!(got.max_abs_diff(&r) < 8.0 * EPS && dist < 1e-14);
         let noisy =
             r.to_matrix() * 1.5 + DMat3::from_cols_array(&[0; 9].map(|_| rng.range(-1e-3, 1e-3)));
         let (got, _) = nearest_rotation(noisy).unwrap();

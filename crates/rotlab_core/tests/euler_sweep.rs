@@ -5,26 +5,10 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use rotlab_core::{
-    Axis, DMat3, DQuat, DVec3, EulerConvention, Rotation, SplitMix64, random_rotation,
-};
+use rotlab_core::{Axis, DMat3, DVec3, EulerConvention, Rotation, SplitMix64, random_rotation};
 
-const EPS: f64 = f64::EPSILON;
-
-fn quat_error(a: DQuat, b: DQuat) -> f64 {
-    let d = |q: DQuat| {
-        let e = a - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b).min(d(-b))
-}
-
-fn matrix_error(a: DMat3, b: DMat3) -> f64 {
-    (a - b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0, |m, x| m.max(x.abs()))
-}
+mod support;
+use support::EPS;
 
 /// The notes' `X_α`, `Y_β`, `Z_γ`, written out independently of the library.
 fn notes_matrix(axis: Axis, t: f64) -> DMat3 {
@@ -73,7 +57,7 @@ fn from_euler_matches_the_notes_matrices() {
             let angles = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
             let got = Rotation::from_euler(conv, angles).unwrap().to_matrix();
             assert!(
-                matrix_error(got, expected_matrix(conv, angles)) < 8.0 * EPS,
+                support::matrix_error(got, expected_matrix(conv, angles)) < 8.0 * EPS,
                 "{conv}"
             );
         }
@@ -99,11 +83,12 @@ fn sweep_round_trips_within_4_and_12_eps() {
                 };
                 assert!(range.contains(&b), "{conv}: {b}");
                 let back = Rotation::from_euler(conv, e.angles).unwrap();
-                worst_q = worst_q.max(quat_error(q.quat(), back.quat()) / EPS);
+                worst_q = worst_q.max(q.max_abs_diff(&back) / EPS);
                 let m = q.to_matrix();
                 let via = Rotation::from_matrix(m).unwrap().to_euler(conv).angles;
                 worst_m = worst_m.max(
-                    matrix_error(m, Rotation::from_euler(conv, via).unwrap().to_matrix()) / EPS,
+                    support::matrix_error(m, Rotation::from_euler(conv, via).unwrap().to_matrix())
+                        / EPS,
                 );
             }
         }

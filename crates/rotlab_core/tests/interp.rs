@@ -6,7 +6,8 @@ use std::f64::consts::PI;
 use rotlab_core::interp::{Arc, Spline, mean, nlerp, slerp, slerp_long, slerp_with};
 use rotlab_core::{Axis, DVec3, Rotation, SplitMix64, random_rotation};
 
-const EPS: f64 = f64::EPSILON;
+mod support;
+use support::EPS;
 
 #[test]
 fn slerp_has_constant_speed_on_the_short_arc() {

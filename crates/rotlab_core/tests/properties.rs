@@ -6,24 +6,10 @@
 )]
 
 use proptest::prelude::*;
-use rotlab_core::{DMat3, DQuat, DVec3, EulerConvention, Rotation, matrix_check};
+use rotlab_core::{DVec3, EulerConvention, Rotation, matrix_check};
 
-const EPS: f64 = f64::EPSILON;
-
-fn quat_error(a: &Rotation, b: &Rotation) -> f64 {
-    let d = |q: DQuat| {
-        let e = a.quat() - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b.quat()).min(d(-b.quat()))
-}
-
-fn matrix_error(a: DMat3, b: DMat3) -> f64 {
-    (a - b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0, |m, x| m.max(x.abs()))
-}
+mod support;
+use support::EPS;
 
 fn rotation() -> impl Strategy<Value = Rotation> {
     prop::array::uniform4(-1.0f64..1.0).prop_filter_map("too short to normalise well", |q| {
@@ -49,13 +35,13 @@ proptest! {
 
     #[test]
     fn composition_is_associative(a in rotation(), b in rotation(), c in rotation()) {
-        prop_assert!(quat_error(&((a * b) * c), &(a * (b * c))) <= 8.0 * EPS);
+        prop_assert!(((a * b) * c).max_abs_diff(&(a * (b * c))) <= 8.0 * EPS);
     }
 
     #[test]
     fn inverse_and_identity(a in rotation()) {
-        prop_assert!(quat_error(&(a * a.inverse()), &Rotation::IDENTITY) <= 4.0 * EPS);
-        prop_assert!(quat_error(&(a.inverse() * a), &Rotation::IDENTITY) <= 4.0 * EPS);
+        prop_assert!((a * a.inverse()).max_abs_diff(&Rotation::IDENTITY) <= 4.0 * EPS);
+        prop_assert!((a.inverse() * a).max_abs_diff(&Rotation::IDENTITY) <= 4.0 * EPS);
         prop_assert_eq!(a * Rotation::IDENTITY, a);
         prop_assert_eq!(Rotation::IDENTITY * a, a);
         prop_assert_eq!(a.inverse().inverse(), a);
@@ -63,7 +49,7 @@ proptest! {
 
     #[test]
     fn inverse_of_a_composition_reverses_the_order(a in rotation(), b in rotation()) {
-        prop_assert!(quat_error(&(a * b).inverse(), &(b.inverse() * a.inverse())) <= 4.0 * EPS);
+        prop_assert!((a * b).inverse().max_abs_diff(&(b.inverse() * a.inverse())) <= 4.0 * EPS);
     }
 
     #[test]
@@ -71,7 +57,7 @@ proptest! {
         let check = matrix_check(a.to_matrix());
         prop_assert!(check.orthogonality_error <= 16.0 * EPS, "{}", check.orthogonality_error / EPS);
         prop_assert!((check.det - 1.0).abs() <= 8.0 * EPS);
-        prop_assert!(matrix_error((a * b).to_matrix(), a.to_matrix() * b.to_matrix()) <= 8.0 * EPS);
+        prop_assert!(support::matrix_error((a * b).to_matrix(), a.to_matrix() * b.to_matrix()) <= 8.0 * EPS);
         let tol = 8.0 * EPS * (1.0 + v.length());
         prop_assert!((a.to_matrix() * v - a.apply(v)).length() <= tol);
         prop_assert!(((a * b) * v - a * (b * v)).length() <= 2.0 * tol);
@@ -87,13 +73,13 @@ proptest! {
         prop_assert!(a.angle_to(&n) == 0.0);
         let (ea, en) = (a.to_euler(conv).angles, n.to_euler(conv).angles);
         let back = Rotation::from_euler(conv, en).unwrap();
-        prop_assert!(quat_error(&a, &back) <= 4.0 * EPS, "{:?} vs {:?}", ea, en);
+        prop_assert!(a.max_abs_diff(&back) <= 4.0 * EPS, "{:?} vs {:?}", ea, en);
     }
 
     #[test]
     fn matrix_round_trip(a in rotation()) {
         let back = Rotation::from_matrix(a.to_matrix()).unwrap();
-        prop_assert!(quat_error(&a, &back) <= 4.0 * EPS);
+        prop_assert!(a.max_abs_diff(&back) <= 4.0 * EPS);
     }
 
     #[test]
@@ -101,24 +87,24 @@ proptest! {
         let (axis, angle) = a.to_axis_angle();
         prop_assert!((0.0..=std::f64::consts::PI).contains(&angle));
         prop_assert!((axis.length() - 1.0).abs() <= 2.0 * EPS);
-        prop_assert!(quat_error(&a, &Rotation::from_axis_angle(axis, angle).unwrap()) <= 4.0 * EPS);
+        prop_assert!(a.max_abs_diff(&Rotation::from_axis_angle(axis, angle).unwrap()) <= 4.0 * EPS);
     }
 
     #[test]
     fn rotation_vector_round_trip(a in rotation()) {
         let back = Rotation::from_rotation_vector(a.to_rotation_vector()).unwrap();
-        prop_assert!(quat_error(&a, &back) <= 4.0 * EPS);
+        prop_assert!(a.max_abs_diff(&back) <= 4.0 * EPS);
     }
 
     #[test]
     fn euler_round_trip_in_every_convention(a in rotation(), conv in convention()) {
         let e = a.to_euler(conv);
         let back = Rotation::from_euler(conv, e.angles).unwrap();
-        prop_assert!(quat_error(&a, &back) <= 4.0 * EPS, "{} {:?}", conv, e);
+        prop_assert!(a.max_abs_diff(&back) <= 4.0 * EPS, "{} {:?}", conv, e);
         let m = a.to_matrix();
         let via = Rotation::from_matrix(m).unwrap().to_euler(conv);
         let m_back = Rotation::from_euler(conv, via.angles).unwrap().to_matrix();
-        prop_assert!(matrix_error(m, m_back) <= 12.0 * EPS);
+        prop_assert!(support::matrix_error(m, m_back) <= 12.0 * EPS);
     }
 
     #[test]

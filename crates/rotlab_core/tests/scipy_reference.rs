@@ -6,10 +6,11 @@
 use std::f64::consts::TAU;
 
 use rotlab_core::align::{VectorPair, align_vectors};
-use rotlab_core::{DQuat, DVec3, EulerConvention, Rotation};
+use rotlab_core::{DVec3, EulerConvention, Rotation};
 use serde_json::Value;
 
-const EPS: f64 = f64::EPSILON;
+mod support;
+use support::EPS;
 
 fn reference() -> Value {
     serde_json::from_str(include_str!("data/scipy_reference.json")).unwrap()
@@ -29,14 +30,6 @@ fn cases<'a>(data: &'a Value, key: &str) -> &'a Vec<Value> {
     data[key].as_array().unwrap()
 }
 
-fn quat_error(a: DQuat, b: DQuat) -> f64 {
-    let d = |q: DQuat| {
-        let e = a - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b).min(d(-b))
-}
-
 /// The difference of two angles, modulo 2π.
 fn angle_diff(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(TAU);
@@ -53,10 +46,7 @@ fn to_euler_agrees_with_scipy() {
         let scipy = numbers::<3>(&case["euler"]);
         let ours = r.to_euler(conv);
         let back = Rotation::from_euler(conv, ours.angles).unwrap();
-        assert!(
-            quat_error(back.quat(), r.quat()) <= 4.0 * EPS,
-            "{conv}: {case}"
-        );
+        assert!(back.max_abs_diff(&r) <= 4.0 * EPS, "{conv}: {case}");
         if case["distance"].is_null() && ours.gimbal.margin > 1e-2 {
             // Away from lock the angles are unique and well conditioned
             // (their error grows like eps/margin): they must agree.
@@ -72,7 +62,7 @@ fn to_euler_agrees_with_scipy() {
             // Near lock SciPy's threshold moves its angles; both must still
             // describe the rotation, ours exactly, SciPy's to its threshold.
             let theirs = Rotation::from_euler(conv, scipy).unwrap();
-            assert!(quat_error(theirs.quat(), r.quat()) < 1e-6, "{conv}: {case}");
+            assert!(theirs.max_abs_diff(&r) < 1e-6, "{conv}: {case}");
         }
     }
     assert!(compared_angles >= 24 * 7, "{compared_angles}");
@@ -86,7 +76,7 @@ fn from_euler_agrees_with_scipy() {
         let ours = Rotation::from_euler(conv, numbers::<3>(&case["euler"])).unwrap();
         let scipy = Rotation::from_quat_wxyz(numbers::<4>(&case["quat_wxyz"])).unwrap();
         assert!(
-            quat_error(ours.quat(), scipy.quat()) <= 4.0 * EPS,
+            ours.max_abs_diff(&scipy) <= 4.0 * EPS,
             "{conv}: {ours:?} vs {scipy:?}"
         );
     }
@@ -121,7 +111,7 @@ fn align_vectors_agrees_with_scipy() {
         let found = align_vectors(&pairs).unwrap();
         let scipy = Rotation::from_quat_wxyz(numbers::<4>(&case["quat_wxyz"])).unwrap();
         assert!(
-            quat_error(found.rotation.quat(), scipy.quat()) < 1e-12,
+            found.rotation.max_abs_diff(&scipy) < 1e-12,
             "{found:?} vs {scipy:?}"
         );
         let rssd = case["rssd"].as_f64().unwrap();

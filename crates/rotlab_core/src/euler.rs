@@ -1,67 +1,13 @@
-//! Euler angles in the 24 `SciPy` conventions, and gimbal lock.
+//! Euler angles in the 24 `SciPy` conventions, gimbal lock, and the
+//! conversions of [`Rotation`] to and from them.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
 
-use glam::{DQuat, DVec3};
+use glam::DQuat;
 
-use crate::rotation::elementary_quat;
+use crate::axis::{Axis, elementary_quat};
 use crate::{Rotation, RotationError};
-
-/// A coordinate axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Axis {
-    /// The x axis, `(1, 0, 0)`.
-    X,
-    /// The y axis, `(0, 1, 0)`.
-    Y,
-    /// The z axis, `(0, 0, 1)`.
-    Z,
-}
-
-impl Axis {
-    /// The three axes in order x, y, z.
-    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
-
-    /// The unit vector along the axis.
-    #[must_use]
-    pub fn unit(self) -> DVec3 {
-        match self {
-            Axis::X => DVec3::X,
-            Axis::Y => DVec3::Y,
-            Axis::Z => DVec3::Z,
-        }
-    }
-
-    /// `'x'`, `'y'` or `'z'`.
-    #[must_use]
-    pub fn letter(self) -> char {
-        match self {
-            Axis::X => 'x',
-            Axis::Y => 'y',
-            Axis::Z => 'z',
-        }
-    }
-
-    /// 0, 1 or 2.
-    #[must_use]
-    pub fn index(self) -> usize {
-        match self {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        }
-    }
-
-    fn from_letter(c: char) -> Option<Axis> {
-        match c.to_ascii_lowercase() {
-            'x' => Some(Axis::X),
-            'y' => Some(Axis::Y),
-            'z' => Some(Axis::Z),
-            _ => None,
-        }
-    }
-}
 
 /// An Euler-angle convention, named as in `SciPy`'s `Rotation.from_euler`.
 ///
@@ -74,7 +20,8 @@ impl Axis {
 ///
 /// [`Rotation::to_euler`] returns the first and third angles in `(−π, π]`
 /// and the middle one in `[−π/2, π/2]` (Tait-Bryan, three different axes) or
-/// `[0, π]` (proper Euler, first axis = third axis).
+/// `[0, π]` (proper Euler, first axis = third axis); see
+/// [`EulerConvention::angle_range`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct EulerConvention {
     /// The three axes, in the order of the name.
@@ -121,8 +68,6 @@ const fn all_conventions() -> [EulerConvention; 24] {
     out
 }
 
-const GREEK: [char; 3] = ['α', 'β', 'γ'];
-
 impl EulerConvention {
     /// The notes' x-y-z rotation: extrinsic `"xyz"`, `R = Z(γ)·Y(β)·X(α)`,
     /// whose product the notes write out in full:
@@ -148,6 +93,19 @@ impl EulerConvention {
     /// the same 12 intrinsic.
     pub const ALL: [EulerConvention; 24] = all_conventions();
 
+    /// The Greek names of the three angles: angle `i` is
+    /// `ANGLE_NAMES[i]` and belongs to letter `i` of the name, in every
+    /// convention.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::ANGLE_NAMES, ["α", "β", "γ"]);
+    /// // α turns about the first letter, also in intrinsic ZYX (R = Rz(α)·Ry(β)·Rx(γ)):
+    /// assert_eq!(EulerConvention::parse("ZYX")?.formula(), "R = Rz(α)·Ry(β)·Rx(γ)");
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub const ANGLE_NAMES: [&'static str; 3] = ["α", "β", "γ"];
+
     /// Parses a `SciPy` name such as `"xyz"` or `"ZXZ"`.
     ///
     /// # Errors
@@ -165,7 +123,7 @@ impl EulerConvention {
     /// ```
     pub fn parse(s: &str) -> Result<EulerConvention, RotationError> {
         let unknown = || {
-            RotationError::new(format!(
+            RotationError::value(format!(
                 "unknown convention {} (use three letters from x, y, z, e.g. xyz or ZYX)",
                 crate::error::quoted(s)
             ))
@@ -180,12 +138,12 @@ impl EulerConvention {
         }
         let upper = letters.iter().filter(|c| c.is_ascii_uppercase()).count();
         if upper != 0 && upper != 3 {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "convention '{s}' mixes cases: use all lowercase (extrinsic, e.g. xyz) or all uppercase (intrinsic, e.g. XYZ)"
             )));
         }
         if axes[0] == axes[1] || axes[1] == axes[2] {
-            return Err(RotationError::new(format!(
+            return Err(RotationError::value(format!(
                 "convention '{s}' turns about the same axis twice in a row; adjacent letters must differ"
             )));
         }
@@ -216,6 +174,67 @@ impl EulerConvention {
         self.axes[0] == self.axes[2]
     }
 
+    /// The range of angle `i` (0, 1 or 2) in radians, as
+    /// [`Rotation::to_euler`] returns it: the middle angle in `[−π/2, π/2]`
+    /// (Tait-Bryan) or `[0, π]` (proper Euler), the first and third in
+    /// `(−π, π]`, given as `(−π, π)` (only the upper end is ever returned).
+    ///
+    /// # Panics
+    ///
+    /// If `i > 2`.
+    ///
+    /// ```
+    /// use rotlab_core::{EulerConvention, Rotation};
+    /// use std::f64::consts::{FRAC_PI_2, PI};
+    /// let xyz = EulerConvention::NOTES_XYZ;
+    /// assert_eq!(xyz.angle_range(0), (-PI, PI));
+    /// assert_eq!(xyz.angle_range(1), (-FRAC_PI_2, FRAC_PI_2));
+    /// let zxz = EulerConvention::parse("zxz")?;
+    /// assert_eq!(zxz.angle_range(1), (0.0, PI));
+    /// // The angles to_euler returns lie in these ranges:
+    /// let e = Rotation::from_euler(zxz, [3.0, -0.5, 4.0])?.to_euler(zxz);
+    /// for (i, a) in e.angles.into_iter().enumerate() {
+    ///     let (lo, hi) = zxz.angle_range(i);
+    ///     assert!(lo <= a && a <= hi);
+    /// }
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn angle_range(&self, i: usize) -> (f64, f64) {
+        self.range_in(i, std::f64::consts::PI)
+    }
+
+    /// [`EulerConvention::angle_range`] in degrees: the middle angle in
+    /// `[−90°, 90°]` (Tait-Bryan) or `[0°, 180°]` (proper Euler), the first
+    /// and third in `(−180°, 180°]`, given as `(−180, 180)`. The ends are
+    /// exact, so a value can be compared with them.
+    ///
+    /// # Panics
+    ///
+    /// If `i > 2`.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// assert_eq!(EulerConvention::NOTES_XYZ.angle_range_degrees(1), (-90.0, 90.0));
+    /// assert_eq!(EulerConvention::parse("ZXZ")?.angle_range_degrees(1), (0.0, 180.0));
+    /// assert_eq!(EulerConvention::parse("ZXZ")?.angle_range_degrees(2), (-180.0, 180.0));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn angle_range_degrees(&self, i: usize) -> (f64, f64) {
+        self.range_in(i, 180.0)
+    }
+
+    /// The range of angle `i` with a half turn measuring `half_turn`.
+    fn range_in(self, i: usize, half_turn: f64) -> (f64, f64) {
+        assert!(i < 3, "angle index {i}: a convention has angles 0, 1 and 2");
+        match (i, self.is_proper()) {
+            (1, false) => (-0.5 * half_turn, 0.5 * half_turn),
+            (1, true) => (0.0, half_turn),
+            _ => (-half_turn, half_turn),
+        }
+    }
+
     /// The matrix product, with α, β, γ the first, second and third angle
     /// (α belongs to the first letter): `"R = Rz(γ)·Ry(β)·Rx(α)"` for `"xyz"`,
     /// `"R = Rx(α)·Ry(β)·Rz(γ)"` for `"XYZ"`.
@@ -228,7 +247,7 @@ impl EulerConvention {
     /// ```
     #[must_use]
     pub fn formula(&self) -> String {
-        let factor = |i: usize| format!("R{}({})", self.axes[i].letter(), GREEK[i]);
+        let factor = |i: usize| format!("R{}({})", self.axes[i].letter(), Self::ANGLE_NAMES[i]);
         let order: [usize; 3] = if self.intrinsic { [0, 1, 2] } else { [2, 1, 0] };
         let factors: Vec<String> = order.iter().map(|&i| factor(i)).collect();
         format!("R = {}", factors.join("·"))
@@ -372,8 +391,43 @@ impl Surviving {
     }
 }
 
+/// Conversions between rotations and Euler angles.
+impl Rotation {
+    /// From Euler angles (radians) in the given convention.
+    ///
+    /// # Errors
+    ///
+    /// If an angle is not finite.
+    ///
+    /// ```
+    /// use rotlab_core::{EulerConvention, Rotation};
+    /// let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])?;
+    /// let h = 15f64.to_radians();
+    /// let want = [h.cos(), h.sin(), 0.0, 0.0];
+    /// assert!(r.wxyz().iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    pub fn from_euler(conv: EulerConvention, angles: [f64; 3]) -> Result<Rotation, RotationError> {
+        if angles.iter().any(|a| !a.is_finite()) {
+            return Err(RotationError::value(format!(
+                "Euler angles must be finite numbers, got ({}, {}, {})",
+                angles[0], angles[1], angles[2]
+            )));
+        }
+        Ok(compose(conv, angles))
+    }
+
+    /// The Euler angles in the given convention, with a gimbal-lock report.
+    /// See [`EulerConvention`] for ranges.
+    #[inline]
+    #[must_use]
+    pub fn to_euler(&self, conv: EulerConvention) -> EulerAngles {
+        decompose(self.quat(), conv)
+    }
+}
+
 /// `from_euler` without the finiteness check.
-pub(crate) fn compose(conv: EulerConvention, angles: [f64; 3]) -> Rotation {
+fn compose(conv: EulerConvention, angles: [f64; 3]) -> Rotation {
     let q = |i: usize| elementary_quat(conv.axes[i], angles[i]);
     let product = if conv.intrinsic {
         q(0) * q(1) * q(2)
@@ -406,7 +460,7 @@ fn wrap(a: f64) -> f64 {
 /// Bernardes & Viollet (2022), as in `SciPy`'s `_compute_euler_from_quat`,
 /// without a threshold: the half sum and half difference are used whenever
 /// both are defined, and the lock branch is taken only when one is not.
-pub(crate) fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
+fn decompose(q: DQuat, conv: EulerConvention) -> EulerAngles {
     let seq = conv.extrinsic_sequence();
     let (i, j) = (seq[0].index(), seq[1].index());
     let proper = seq[0] == seq[2];

@@ -5,7 +5,7 @@ use std::ops::Mul;
 use glam::{DMat3, DQuat, DVec3};
 
 use crate::RotationError;
-use crate::euler::{Axis, EulerAngles, EulerConvention};
+use crate::axis::{Axis, elementary_quat};
 use crate::matrix::{shepperd, validate};
 
 /// A rotation of ℝ³, stored as a unit quaternion `q = w + xi + yj + zk`.
@@ -40,7 +40,7 @@ const UNIT_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 /// [`UNIT_TOLERANCE`]).
 fn normalised(q: DQuat) -> Result<DQuat, RotationError> {
     if !q.is_finite() {
-        return Err(RotationError::new(format!(
+        return Err(RotationError::value(format!(
             "quaternion components must be finite numbers, got ({}, {}, {}, {})",
             q.w, q.x, q.y, q.z
         )));
@@ -51,7 +51,7 @@ fn normalised(q: DQuat) -> Result<DQuat, RotationError> {
     }
     let largest = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
     if largest == 0.0 {
-        return Err(RotationError::new("zero quaternion has no direction"));
+        return Err(RotationError::value("zero quaternion has no direction"));
     }
     // Rescale first so that the squared norm neither overflows nor underflows.
     let q = if n2.is_finite() && n2 > 1e-200 {
@@ -225,14 +225,16 @@ impl Rotation {
     /// If `axis` is zero or not finite, or `angle` is not finite.
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Rotation, RotationError> {
         if !axis.is_finite() {
-            return Err(RotationError::new("axis components must be finite numbers"));
+            return Err(RotationError::value(
+                "axis components must be finite numbers",
+            ));
         }
         if !angle.is_finite() {
-            return Err(RotationError::new("angle must be a finite number"));
+            return Err(RotationError::value("angle must be a finite number"));
         }
         let largest = axis.abs().max_element();
         if largest == 0.0 {
-            return Err(RotationError::new("zero axis has no direction"));
+            return Err(RotationError::value("zero axis has no direction"));
         }
         let unit = (axis / largest).normalize();
         let (s, c) = (0.5 * angle).sin_cos();
@@ -267,7 +269,7 @@ impl Rotation {
     pub fn from_rotation_vector(v: DVec3) -> Result<Rotation, RotationError> {
         let theta = robust_length(v);
         if !theta.is_finite() {
-            return Err(RotationError::new("rotation vector must be finite"));
+            return Err(RotationError::value("rotation vector must be finite"));
         }
         let half = 0.5 * theta;
         let s = 0.5 * sinc(half);
@@ -308,38 +310,6 @@ impl Rotation {
     #[must_use]
     pub fn elementary(axis: Axis, angle: f64) -> Rotation {
         Rotation(elementary_quat(axis, angle))
-    }
-
-    /// From Euler angles (radians) in the given convention.
-    ///
-    /// # Errors
-    ///
-    /// If an angle is not finite.
-    ///
-    /// ```
-    /// use rotlab_core::{EulerConvention, Rotation};
-    /// let r = Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0])?;
-    /// let h = 15f64.to_radians();
-    /// let want = [h.cos(), h.sin(), 0.0, 0.0];
-    /// assert!(r.wxyz().iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12));
-    /// # Ok::<(), rotlab_core::RotationError>(())
-    /// ```
-    pub fn from_euler(conv: EulerConvention, angles: [f64; 3]) -> Result<Rotation, RotationError> {
-        if angles.iter().any(|a| !a.is_finite()) {
-            return Err(RotationError::new(format!(
-                "Euler angles must be finite numbers, got ({}, {}, {})",
-                angles[0], angles[1], angles[2]
-            )));
-        }
-        Ok(crate::euler::compose(conv, angles))
-    }
-
-    /// The Euler angles in the given convention, with a gimbal-lock report.
-    /// See [`EulerConvention`] for ranges.
-    #[inline]
-    #[must_use]
-    pub fn to_euler(&self, conv: EulerConvention) -> EulerAngles {
-        crate::euler::decompose(self.0, conv)
     }
 
     /// Rotates `v`: `v' = q v q⁻¹ = v + 2w(b×v) + 2b×(b×v)`.
@@ -383,14 +353,33 @@ impl Rotation {
     }
 
     /// Whether the two are the same rotation up to `tol` in every quaternion
-    /// component, after choosing the nearer sign of `other`.
+    /// component, after choosing the nearer sign of `other`
+    /// (`self.max_abs_diff(other) <= tol`).
     #[must_use]
     pub fn approx_eq(&self, other: &Rotation, tol: f64) -> bool {
-        let close = |q: DQuat| {
+        self.max_abs_diff(other) <= tol
+    }
+
+    /// The largest absolute difference of the quaternion components
+    /// `(w, x, y, z)`, with the sign of `other` chosen nearer to `self` (as
+    /// `q` and `−q` are the same rotation): 0 for the same rotation, either
+    /// sign. Tests measure accuracy with it in multiples of `f64::EPSILON`.
+    ///
+    /// ```
+    /// use rotlab_core::{Axis, Rotation};
+    /// let r = Rotation::elementary(Axis::X, 0.5);
+    /// assert_eq!(r.max_abs_diff(&r.negated()), 0.0);
+    /// // A turn 1e-9 rad further changes x = sin(θ/2) by about cos(0.25)·0.5e-9:
+    /// let d = r.max_abs_diff(&Rotation::elementary(Axis::X, 0.5 + 1e-9));
+    /// assert!((d - 0.25f64.cos() * 0.5e-9).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn max_abs_diff(&self, other: &Rotation) -> f64 {
+        let largest = |q: DQuat| {
             let d = self.0 - q;
-            d.x.abs().max(d.y.abs()).max(d.z.abs()).max(d.w.abs()) <= tol
+            d.x.abs().max(d.y.abs()).max(d.z.abs()).max(d.w.abs())
         };
-        close(other.0) || close(-other.0)
+        largest(other.0).min(largest(-other.0))
     }
 
     /// The notes' polar form `q = cos α + u sin α` of the stored quaternion
@@ -440,7 +429,7 @@ impl Rotation {
     pub fn exp(v: DVec3) -> Result<Rotation, RotationError> {
         let alpha = robust_length(v);
         if !alpha.is_finite() {
-            return Err(RotationError::new("exponent must be a finite vector"));
+            return Err(RotationError::value("exponent must be a finite vector"));
         }
         let s = sinc(alpha);
         Ok(Self::from_unit(DQuat::from_xyzw(
@@ -516,16 +505,6 @@ impl Rotation {
         let q = self.canonical().0;
         let half = DQuat::from_xyzw(q.x, q.y, q.z, 1.0 + q.w);
         Rotation(half * (1.0 / half.length()))
-    }
-}
-
-/// `cos(θ/2) + e sin(θ/2)` for the coordinate axis `e`.
-pub(crate) fn elementary_quat(axis: Axis, angle: f64) -> DQuat {
-    let (s, c) = (0.5 * angle).sin_cos();
-    match axis {
-        Axis::X => DQuat::from_xyzw(s, 0.0, 0.0, c),
-        Axis::Y => DQuat::from_xyzw(0.0, s, 0.0, c),
-        Axis::Z => DQuat::from_xyzw(0.0, 0.0, s, c),
     }
 }
 

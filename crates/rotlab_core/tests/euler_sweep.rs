@@ -5,24 +5,10 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use rotlab_core::{Axis, DMat3, DQuat, DVec3, EulerConvention, Rotation, SplitMix64};
+use rotlab_core::{Axis, DMat3, DVec3, EulerConvention, Rotation, SplitMix64, random_rotation};
 
-const EPS: f64 = f64::EPSILON;
-
-fn quat_error(a: DQuat, b: DQuat) -> f64 {
-    let d = |q: DQuat| {
-        let e = a - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(b).min(d(-b))
-}
-
-fn matrix_error(a: DMat3, b: DMat3) -> f64 {
-    (a - b)
-        .to_cols_array()
-        .iter()
-        .fold(0.0, |m, x| m.max(x.abs()))
-}
+mod support;
+use support::EPS;
 
 /// The notes' `X_α`, `Y_β`, `Z_γ`, written out independently of the library.
 fn notes_matrix(axis: Axis, t: f64) -> DMat3 {
@@ -71,7 +57,7 @@ fn from_euler_matches_the_notes_matrices() {
             let angles = [rng.range(-PI, PI), rng.range(-PI, PI), rng.range(-PI, PI)];
             let got = Rotation::from_euler(conv, angles).unwrap().to_matrix();
             assert!(
-                matrix_error(got, expected_matrix(conv, angles)) < 8.0 * EPS,
+                support::matrix_error(got, expected_matrix(conv, angles)) < 8.0 * EPS,
                 "{conv}"
             );
         }
@@ -97,11 +83,12 @@ fn sweep_round_trips_within_4_and_12_eps() {
                 };
                 assert!(range.contains(&b), "{conv}: {b}");
                 let back = Rotation::from_euler(conv, e.angles).unwrap();
-                worst_q = worst_q.max(quat_error(q.quat(), back.quat()) / EPS);
+                worst_q = worst_q.max(q.max_abs_diff(&back) / EPS);
                 let m = q.to_matrix();
                 let via = Rotation::from_matrix(m).unwrap().to_euler(conv).angles;
                 worst_m = worst_m.max(
-                    matrix_error(m, Rotation::from_euler(conv, via).unwrap().to_matrix()) / EPS,
+                    support::matrix_error(m, Rotation::from_euler(conv, via).unwrap().to_matrix())
+                        / EPS,
                 );
             }
         }
@@ -151,6 +138,39 @@ fn identity_and_axis_turns() {
                 let r = Rotation::from_axis_angle(axis, angle).unwrap();
                 let back = Rotation::from_euler(conv, r.to_euler(conv).angles).unwrap();
                 assert!(back.approx_eq(&r, 4.0 * EPS), "{conv} {axis} {angle}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_angle_lies_in_the_stated_range() {
+    let mut rng = SplitMix64::new(18);
+    for conv in EulerConvention::ALL {
+        let mut rotations: Vec<Rotation> = (0..500).map(|_| random_rotation(&mut rng)).collect();
+        for middle in middle_angles(conv, &mut rng) {
+            for outer in [-PI, -FRAC_PI_2, 0.0, FRAC_PI_2, PI] {
+                rotations.push(Rotation::from_euler(conv, [outer, middle, -outer]).unwrap());
+                rotations.push(Rotation::from_euler(conv, [outer, middle, outer]).unwrap());
+            }
+        }
+        for axis in Axis::ALL {
+            for t in [-PI, -1.0, 0.0, 1.0, PI] {
+                rotations.push(Rotation::elementary(axis, t));
+            }
+        }
+        for r in rotations {
+            for (sign, r) in [(1, r), (-1, r.negated())] {
+                let e = r.to_euler(conv);
+                for (i, a) in e.angles.into_iter().enumerate() {
+                    let (lo, hi) = conv.angle_range(i);
+                    let (lo_deg, hi_deg) = conv.angle_range_degrees(i);
+                    assert!(lo <= a && a <= hi, "{conv} angle {i} = {a} ({sign}q)");
+                    if i != 1 {
+                        assert!(a > lo, "{conv} angle {i} = {a}: −π is excluded");
+                    }
+                    assert!(lo_deg <= a.to_degrees() && a.to_degrees() <= hi_deg);
+                }
             }
         }
     }

@@ -47,11 +47,7 @@ impl GivenEuler {
     /// sliders can show it as it is.
     fn in_range(&self) -> bool {
         self.degrees.iter().enumerate().all(|(i, &d)| {
-            let (lo, hi) = match (i, self.convention.is_proper()) {
-                (1, false) => (-90.0, 90.0),
-                (1, true) => (0.0, 180.0),
-                _ => (-180.0, 180.0),
-            };
+            let (lo, hi) = self.convention.angle_range_degrees(i);
             (lo..=hi).contains(&d)
         })
     }

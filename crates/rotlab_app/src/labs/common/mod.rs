@@ -36,10 +36,5 @@ pub fn to_degrees(r: &Rotation, conv: EulerConvention) -> [f64; 3] {
 /// The largest componentwise difference of two rotations' quaternions, after matching signs.
 #[must_use]
 pub fn quat_distance(a: &Rotation, b: &Rotation) -> f64 {
-    let (p, q) = (a.quat(), b.quat());
-    let d = |q: rotlab_core::DQuat| {
-        let e = p - q;
-        e.x.abs().max(e.y.abs()).max(e.z.abs()).max(e.w.abs())
-    };
-    d(q).min(d(-q))
+    a.max_abs_diff(b)
 }

@@ -6,8 +6,6 @@ use rotlab_core::{DMat3, DVec3, EulerConvention, Rotation};
 use super::{from_degrees, to_degrees};
 use crate::ui::fixed;
 
-const ANGLE_NAMES: [&str; 3] = ["α", "β", "γ"];
-
 /// Three Euler-angle sliders (degrees, in `conv`) under a heading; true if one moved.
 pub fn euler_sliders(
     ui: &mut egui::Ui,
@@ -18,15 +16,12 @@ pub fn euler_sliders(
     let mut changed = false;
     ui.push_id(id_salt, |ui| {
         for (i, value) in degrees.iter_mut().enumerate() {
-            let range = match (i, conv.is_proper()) {
-                (1, false) => -90.0..=90.0,
-                (1, true) => 0.0..=180.0,
-                _ => -180.0..=180.0,
-            };
+            let (lo, hi) = conv.angle_range_degrees(i);
+            let range = lo..=hi;
             changed |= ui
                 .add(
                     egui::Slider::new(value, range)
-                        .text(format!("{id_salt} {}", ANGLE_NAMES[i]))
+                        .text(format!("{id_salt} {}", EulerConvention::ANGLE_NAMES[i]))
                         .suffix("°")
                         .max_decimals(3)
                         // Edits only: `Always` re-rounds the shown value to 3 decimals every

@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use glam::Vec3;
-use rotlab_core::{Axis, DVec3, GimbalRing};
+use rotlab_core::{Axis, DVec3, EulerConvention, GimbalRing};
 
 use super::parts::{Label, PartKind, Pass, RingStyle, SceneGeometry, f32v, mat3, mix};
 use crate::palette::{ANGLE_HEX, LOST_AXIS_HEX, rgba};
@@ -120,7 +120,7 @@ pub(super) fn push_gimbal(
             // With its value: a bare "γ" reads like "y" in egui's default font.
             text: format!(
                 "{} = {:.0}°",
-                ["α", "β", "γ"][ring.angle_index],
+                EulerConvention::ANGLE_NAMES[ring.angle_index],
                 desc.euler_angles[ring.angle_index].to_degrees()
             ),
             color: ANGLE_HEX[ring.angle_index],
@@ -164,7 +164,6 @@ fn push_dashed(mesh: &mut Mesh, a: DVec3, b: DVec3, radius: f32, color: [f32; 4]
 mod tests {
     use super::super::tests::desc;
     use super::*;
-    use rotlab_core::EulerConvention;
 
     #[test]
     fn lost_axis_is_perpendicular_to_all_spin_axes_at_lock() {

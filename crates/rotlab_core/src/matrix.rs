@@ -7,6 +7,29 @@ use crate::eigen::top_eigenvector;
 use crate::error::format_significant;
 use crate::{Rotation, RotationError};
 
+/// The conversion from a matrix lives here, beside the checks and Shepperd's method it uses, so
+/// that `rotation.rs` does not import this module (which builds on [`Rotation`]).
+impl Rotation {
+    /// From a rotation matrix (Shepperd's method, then normalised).
+    ///
+    /// # Errors
+    ///
+    /// If an entry is not finite, if `det M < 0` (`not a rotation: det = -1
+    /// (a reflection)`), or if `‖MᵀM − I‖ > MATRIX_TOLERANCE` (the message
+    /// states the orthogonality error and the determinant).
+    ///
+    /// ```
+    /// use rotlab_core::{DMat3, Rotation};
+    /// let flip = DMat3::from_diagonal([1.0, 1.0, -1.0].into());
+    /// let err = Rotation::from_matrix(flip).unwrap_err();
+    /// assert_eq!(err.to_string(), "not a rotation: det = -1 (a reflection)");
+    /// ```
+    pub fn from_matrix(m: DMat3) -> Result<Rotation, RotationError> {
+        validate(m)?;
+        Self::from_dquat(shepperd(m))
+    }
+}
+
 /// How far `MᵀM` may be from `I` (Frobenius norm) for
 /// [`Rotation::from_matrix`] to accept `M` as a rotation.
 pub const MATRIX_TOLERANCE: f64 = 1e-6;

@@ -6,7 +6,6 @@ use glam::{DMat3, DQuat, DVec3};
 
 use crate::RotationError;
 use crate::axis::{Axis, elementary_quat};
-use crate::matrix::{shepperd, validate};
 
 /// A rotation of ℝ³, stored as a unit quaternion `q = w + xi + yj + zk`.
 ///
@@ -196,25 +195,6 @@ impl Rotation {
             DVec3::new(xy - wz, 1.0 - (xx + zz), yz + wx),
             DVec3::new(xz + wy, yz - wx, 1.0 - (xx + yy)),
         )
-    }
-
-    /// From a rotation matrix (Shepperd's method, then normalised).
-    ///
-    /// # Errors
-    ///
-    /// If an entry is not finite, if `det M < 0` (`not a rotation: det = -1
-    /// (a reflection)`), or if `‖MᵀM − I‖ > MATRIX_TOLERANCE` (the message
-    /// states the orthogonality error and the determinant).
-    ///
-    /// ```
-    /// use rotlab_core::{DMat3, Rotation};
-    /// let flip = DMat3::from_diagonal([1.0, 1.0, -1.0].into());
-    /// let err = Rotation::from_matrix(flip).unwrap_err();
-    /// assert_eq!(err.to_string(), "not a rotation: det = -1 (a reflection)");
-    /// ```
-    pub fn from_matrix(m: DMat3) -> Result<Rotation, RotationError> {
-        validate(m)?;
-        Self::from_dquat(shepperd(m))
     }
 
     /// The rotation about `axis` (normalised here) through `angle` radians,

@@ -8,7 +8,7 @@ use crate::command::{self, Command};
 use crate::labs::Labs;
 use crate::platform;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, Edits, EmbedMode, Preset, Snapshot, api};
+use crate::state::{AppState, Edit, Edits, EmbedMode, FragmentError, Preset, Snapshot, api};
 use crate::ui::{self, PanelState};
 
 /// How many frame times [`RotlabApp::frame_ms`] keeps.
@@ -100,7 +100,7 @@ impl RotlabApp {
     ///
     /// # Errors
     /// What is wrong with the fragment, in words.
-    pub fn set_fragment(&mut self, fragment: &str) -> Result<(), String> {
+    pub fn set_fragment(&mut self, fragment: &str) -> Result<(), FragmentError> {
         let edits = AppState::fragment_edits(fragment)?;
         self.apply_all(edits);
         Ok(())

@@ -86,7 +86,7 @@ impl WebHandle {
     #[must_use]
     pub fn set(&self, fragment: &str) -> Option<String> {
         match self.runner.app_mut::<RotlabApp>() {
-            Some(mut app) => app.set_fragment(fragment).err(),
+            Some(mut app) => app.set_fragment(fragment).err().map(|e| e.to_string()),
             None => Some("rotlab is not running yet (wait for rotlab.ready)".to_owned()),
         }
     }

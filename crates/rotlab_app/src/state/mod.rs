@@ -9,10 +9,12 @@
 //! convention and the lab at once: one edit, one undo entry.
 
 pub mod api;
+mod edit;
 mod history;
 mod options;
 mod snapshot;
 
+pub use edit::{Edit, Edits, FragmentError, GivenEuler, Preset, Target};
 pub use history::Gesture;
 pub use options::{EmbedMode, LabKind, PanelView, PanelViews};
 pub use snapshot::Snapshot;
@@ -24,113 +26,6 @@ use history::{Entry, History};
 
 /// How close (radians) the middle Euler angle may come to gimbal lock before the UI warns.
 pub const GIMBAL_WARNING: f64 = 1.0_f64.to_radians();
-
-/// Euler angles a user gave (degrees, angle i belongs to letter i of `convention`). The panel and
-/// `rotlab.state()` show them, not freshly derived ones, for as long as the rotation is the one
-/// they made: at gimbal lock many angle triples give one rotation, and the user's own stays.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GivenEuler {
-    /// The convention the angles are in.
-    pub convention: EulerConvention,
-    /// The angles in degrees, as given.
-    pub degrees: [f64; 3],
-}
-
-impl GivenEuler {
-    /// The rotation these angles make, if they are finite.
-    #[must_use]
-    pub fn rotation(&self) -> Option<Rotation> {
-        Rotation::from_euler(self.convention, self.degrees.map(f64::to_radians)).ok()
-    }
-
-    /// Whether every angle lies in its convention's range (the ranges `to_euler` returns), so the
-    /// sliders can show it as it is.
-    fn in_range(&self) -> bool {
-        self.degrees.iter().enumerate().all(|(i, &d)| {
-            let (lo, hi) = self.convention.angle_range_degrees(i);
-            (lo..=hi).contains(&d)
-        })
-    }
-}
-
-/// Where a preset's rotation comes from.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Target {
-    /// A rotation (the shown Euler angles are derived from it).
-    Rotation(Rotation),
-    /// Euler angles a user gave: the rotation they make, shown with these angles.
-    Euler(GivenEuler),
-}
-
-/// A whole setting at once — a tour step, a lab's "show …", a paste that carries a convention, a
-/// URL fragment, `rotlab.set`: one edit, one undo entry, one change event.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Preset {
-    /// The new rotation, if it changes.
-    pub rotation: Option<Target>,
-    /// The new convention, if it changes.
-    pub convention: Option<EulerConvention>,
-    /// The new lab (`Some(None)` closes it), if it changes.
-    pub lab: Option<Option<LabKind>>,
-}
-
-/// A change to the state, produced by a view, a key, a lab or the JS API and applied by
-/// [`AppState::apply`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Edit {
-    /// Replace the rotation: one undo entry of its own.
-    Rotation(Rotation),
-    /// Set the rotation made by Euler angles the user gave, and show those angles: one undo entry.
-    Euler(GivenEuler),
-    /// One step of a gesture (a drag, a typed entry): the steps of one gesture, in a row, are one
-    /// undo entry, while every step still changes the rotation at once.
-    Gesture(Gesture, Target),
-    /// Rotation, convention and lab at once (undoable as one).
-    Preset(Preset),
-    /// Show the rotation in another Euler convention (the rotation itself does not change).
-    Convention(EulerConvention),
-    /// Back to the identity rotation (undoable).
-    Reset,
-    /// Undo the last rotation edit or gesture.
-    Undo,
-    /// Redo the last undone rotation edit or gesture.
-    Redo,
-    /// Open an experiment (or close it with `None`).
-    Lab(Option<LabKind>),
-    /// Lecture mode on or off (large type, thick lines, high contrast).
-    Lecture(bool),
-    /// Which views the panel shows (a lecturer's minimal panel).
-    Views(PanelViews),
-    /// Embedded in another page (`&embed=…`), or not.
-    Embed(Option<EmbedMode>),
-}
-
-/// The edits of one frame, in the order they were made. Views push; the app applies them all.
-#[derive(Clone, Debug, Default)]
-pub struct Edits(Vec<Edit>);
-
-impl Edits {
-    /// Adds an edit after the ones already made this frame.
-    pub fn push(&mut self, edit: Edit) {
-        self.0.push(edit);
-    }
-
-    /// Adds an edit, if there is one.
-    pub fn extend(&mut self, edit: impl IntoIterator<Item = Edit>) {
-        self.0.extend(edit);
-    }
-
-    /// Whether nothing was edited.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-
-    /// The edits in the order they were made, emptying the queue.
-    pub fn take(&mut self) -> Vec<Edit> {
-        std::mem::take(&mut self.0)
-    }
-}
 
 /// The application state that is persisted, shared in the URL and exposed to JS. Its fields are
 /// private: everything changes through [`AppState::apply`].
@@ -327,14 +222,14 @@ impl AppState {
     ///
     /// # Errors
     /// A human-readable message saying what is wrong with the fragment.
-    pub fn fragment_edits(fragment: &str) -> Result<Vec<Edit>, String> {
+    pub fn fragment_edits(fragment: &str) -> Result<Vec<Edit>, FragmentError> {
         let FragmentSpec {
             rotation,
             convention,
             euler,
             other,
-        } = text::parse_fragment(fragment).map_err(|e| e.to_string())?;
-        let options = options::FragmentOptions::parse(&other)?;
+        } = text::parse_fragment(fragment).map_err(FragmentError::Rotation)?;
+        let options = options::FragmentOptions::parse(&other).map_err(FragmentError::Option)?;
         let target = match (euler, rotation) {
             (Some((convention, degrees)), _) => Some(Target::Euler(GivenEuler {
                 convention,
@@ -363,7 +258,7 @@ impl AppState {
     ///
     /// # Errors
     /// A human-readable message saying what is wrong with the fragment.
-    pub fn apply_fragment(&mut self, fragment: &str) -> Result<(), String> {
+    pub fn apply_fragment(&mut self, fragment: &str) -> Result<(), FragmentError> {
         for edit in Self::fragment_edits(fragment)? {
             self.apply(edit);
         }
@@ -413,167 +308,7 @@ fn entry(now: (Rotation, Option<GivenEuler>, EulerConvention), other: &Entry) ->
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bad_fragment_keeps_state() {
-        let mut s = AppState::default();
-        s.apply_fragment("euler=xyz,30,0,0").expect("valid");
-        let before = s.world_from_body().wxyz();
-        for bad in [
-            "lab=nope",
-            "lecture=maybe",
-            "views=euler,nope",
-            "embed=sideways",
-            "q=1,0,0,0&lab=nope",
-            "q=1,2,3",
-            "q=0,0,0,0",
-            "m=1,0,0,0,1,0,0,0,-1",
-            "euler=xyq,1,2,3",
-            "foo=1",
-            "q=1,0,0,0&m=1",
-        ] {
-            assert!(s.apply_fragment(bad).is_err(), "{bad} should be rejected");
-            assert_eq!(
-                s.world_from_body().wxyz(),
-                before,
-                "{bad} changed the state"
-            );
-        }
-    }
-
-    #[test]
-    fn fragment_round_trips_exactly() {
-        let mut s = AppState::default();
-        s.apply_fragment(
-            "euler=ZYX,12.5,-33,71&lab=interp&lecture=1&embed=euler&views=quaternion,matrix",
-        )
-        .expect("valid");
-        let mut t = AppState::default();
-        t.apply_fragment(&s.fragment())
-            .expect("own fragment parses");
-        assert_eq!(t.world_from_body().wxyz(), s.world_from_body().wxyz());
-        assert_eq!(t.convention(), s.convention());
-        assert_eq!(t.lab(), Some(LabKind::Interp));
-        assert!(t.lecture());
-        assert_eq!(t.embed(), Some(EmbedMode::Euler));
-        assert_eq!(t.views().names(), ["quaternion", "matrix"]);
-    }
-
-    fn x_turn(degrees: f64) -> Target {
-        Target::Euler(GivenEuler {
-            convention: EulerConvention::NOTES_XYZ,
-            degrees: [degrees, 0.0, 0.0],
-        })
-    }
-
-    #[test]
-    fn a_gesture_is_one_undo_entry() {
-        let mut s = AppState::default();
-        let drag = Gesture::new("α slider", 1);
-        for d in [10.0, 20.0, 30.0] {
-            s.apply(Edit::Gesture(drag, x_turn(d)));
-        }
-        assert_eq!(s.euler_degrees(), [30.0, 0.0, 0.0]);
-        // The next drag of the same slider is another gesture.
-        let again = Gesture::new("α slider", 9);
-        s.apply(Edit::Gesture(again, x_turn(40.0)));
-        s.apply(Edit::Gesture(again, x_turn(50.0)));
-        s.apply(Edit::Undo);
-        assert_eq!(s.euler_degrees(), [30.0, 0.0, 0.0]);
-        s.apply(Edit::Undo);
-        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
-        assert!(!s.can_undo());
-        // Any other edit ends a gesture: the same gesture after it starts a new entry.
-        s.apply(Edit::Gesture(drag, x_turn(5.0)));
-        s.apply(Edit::Lecture(true));
-        s.apply(Edit::Gesture(drag, x_turn(6.0)));
-        s.apply(Edit::Undo);
-        assert_eq!(s.euler_degrees(), [5.0, 0.0, 0.0]);
-    }
-
-    #[test]
-    fn edits_apply_in_the_order_given() {
-        let a = Rotation::from_quat_wxyz([1.0, 1.0, 0.0, 0.0]).expect("valid");
-        let mut s = AppState::default();
-        for edit in [Edit::Rotation(a), Edit::Undo] {
-            s.apply(edit);
-        }
-        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
-        let mut t = AppState::default();
-        for edit in [Edit::Undo, Edit::Rotation(a)] {
-            t.apply(edit);
-        }
-        assert_eq!(t.world_from_body().wxyz(), a.wxyz());
-    }
-
-    #[test]
-    fn a_preset_sets_everything_at_once_and_undoes_as_one() {
-        let mut s = AppState::default();
-        let zyx = EulerConvention::parse("ZYX").expect("valid");
-        s.apply(Edit::Preset(Preset {
-            rotation: Some(Target::Euler(GivenEuler {
-                convention: zyx,
-                degrees: [30.0, 90.0, 20.0],
-            })),
-            convention: Some(zyx),
-            lab: Some(Some(LabKind::Euler)),
-        }));
-        assert_eq!(s.convention(), zyx);
-        assert_eq!(s.lab(), Some(LabKind::Euler));
-        assert_eq!(
-            s.euler_degrees(),
-            [30.0, 90.0, 20.0],
-            "the given angles, at the lock"
-        );
-        assert_eq!(s.snapshot().euler_degrees, [30.0, 90.0, 20.0]);
-        s.apply(Edit::Undo);
-        assert_eq!(s.convention(), EulerConvention::NOTES_XYZ);
-        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
-        s.apply(Edit::Redo);
-        assert_eq!(s.convention(), zyx);
-        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
-    }
-
-    #[test]
-    fn given_angles_out_of_range_are_shown_as_derived() {
-        let mut s = AppState::default();
-        s.apply_fragment("euler=xyz,370,0,0").expect("valid");
-        let derived = s.world_from_body().to_euler(s.convention()).angles;
-        assert_eq!(s.euler_degrees(), derived.map(f64::to_degrees));
-        s.apply_fragment("euler=xyz,30,90,20").expect("valid");
-        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
-        // Another convention shows derived angles; back in xyz the given ones return.
-        s.apply(Edit::Convention(
-            EulerConvention::parse("ZYX").expect("valid"),
-        ));
-        assert_ne!(s.euler_degrees(), [30.0, 90.0, 20.0]);
-        s.apply(Edit::Convention(EulerConvention::NOTES_XYZ));
-        assert_eq!(s.euler_degrees(), [30.0, 90.0, 20.0]);
-        // A rotation set another way derives fresh angles.
-        s.apply(Edit::Rotation(s.world_from_body().negated()));
-        assert_ne!(s.euler_degrees(), [30.0, 90.0, 20.0]);
-    }
-
-    #[test]
-    fn undo_redo_walks_history() {
-        let mut s = AppState::default();
-        let a = Rotation::from_quat_wxyz([1.0, 1.0, 0.0, 0.0]).expect("valid");
-        let b = Rotation::from_quat_wxyz([1.0, 0.0, 1.0, 0.0]).expect("valid");
-        s.apply(Edit::Rotation(a));
-        s.apply(Edit::Rotation(b));
-        s.apply(Edit::Undo);
-        assert_eq!(s.world_from_body().wxyz(), a.wxyz());
-        s.apply(Edit::Undo);
-        assert_eq!(s.world_from_body().wxyz(), Rotation::IDENTITY.wxyz());
-        assert!(!s.can_undo());
-        s.apply(Edit::Redo);
-        assert_eq!(s.world_from_body().wxyz(), a.wxyz());
-        s.apply(Edit::Reset);
-        assert!(!s.can_redo());
-    }
-}
+mod tests;
 
 /// Arbitrary fragments never panic, and a rejected one never changes the state.
 #[cfg(test)]
@@ -618,7 +353,8 @@ mod fuzz {
             let before = everything(&state);
             match state.apply_fragment(&s) {
                 Ok(()) => {}
-                Err(message) => {
+                Err(error) => {
+                    let message = error.to_string();
                     assert!(!message.is_empty(), "empty message for {s:?}");
                     let after = everything(&state);
                     assert_eq!(

@@ -6,19 +6,11 @@ mod common;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rotlab_app::RotlabApp;
 use rotlab_core::{EulerConvention, Rotation};
 
-use common::{app, app_with_size};
-
-fn slider(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
-    harness
-        .get_by_role_and_label(Role::Slider, label)
-        .accesskit_node()
-        .numeric_value()
-        .unwrap_or(f64::NAN)
-}
+use common::{app, app_with_size, slider};
 
 fn sliders(harness: &Harness<'_, RotlabApp>) -> [f64; 3] {
     ["α", "β", "γ"].map(|name| slider(harness, name))

@@ -1,62 +1,26 @@
 //! The panel driven by label (AccessKit), in the whole app: every view edits the one rotation and
 //! the others follow; bad input is explained and changes nothing.
 
+mod common;
+
+use common::{app_with_size, field, shows, slider, wxyz};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use egui_kittest::kittest::Queryable as _;
 use rotlab_app::RotlabApp;
 use rotlab_app::ui::convention_choice_label;
 use rotlab_core::{EulerConvention, Rotation};
 
+/// Tall enough for every view at once: the panel lays out only the sections on screen
+/// (`hidden_sections_are_laid_out_once_scrolled_into_view` scrolls a real-size window).
+const TALL: [f32; 2] = [1280.0, 2400.0];
+
 fn app_with(fragment: Option<&str>) -> Harness<'static, RotlabApp> {
-    let fragment = fragment.map(str::to_owned);
-    let mut harness = Harness::builder()
-        // Tall enough for every view at once: the panel lays out only the sections on screen
-        // (`hidden_sections_are_laid_out_once_scrolled_into_view` scrolls a real-size window).
-        .with_size([1280.0, 2400.0])
-        // The top bar's lab menu has no accessible name yet (not the panel's);
-        // `every_panel_widget_is_named` checks the panel itself.
-        .with_accessibility_check(false)
-        .wgpu()
-        .build_eframe(move |cc| RotlabApp::new(cc, fragment.as_deref()));
-    harness.run();
-    harness
+    app_with_size(fragment.unwrap_or(""), TALL)
 }
 
 fn app() -> Harness<'static, RotlabApp> {
     app_with(None)
-}
-
-fn wxyz(harness: &Harness<'_, RotlabApp>) -> [f64; 4] {
-    harness.state().state.world_from_body().wxyz()
-}
-
-/// The number a slider or numeric field shows, found by its label.
-fn number(harness: &Harness<'_, RotlabApp>, role: Role, label: &str) -> f64 {
-    harness
-        .get_by_role_and_label(role, label)
-        .accesskit_node()
-        .numeric_value()
-        .unwrap_or(f64::NAN)
-}
-
-fn slider(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
-    number(harness, Role::Slider, label)
-}
-
-fn field(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
-    number(harness, Role::SpinButton, label)
-}
-
-/// Whether some text on screen contains `needle`.
-fn shows(harness: &Harness<'_, RotlabApp>, needle: &str) -> bool {
-    harness
-        .query_all_by(|node| {
-            node.value().is_some_and(|v| v.contains(needle))
-                || node.label().is_some_and(|v| v.contains(needle))
-        })
-        .next()
-        .is_some()
 }
 
 fn close(a: f64, b: f64, tol: f64, what: &str) {

@@ -1,5 +1,7 @@
 //! A lecturer's minimal panel: `&views=…` and the Views menu choose which views the panel shows.
 
+mod common;
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -7,13 +9,7 @@ use rotlab_app::RotlabApp;
 use rotlab_app::state::{Edit, PanelView};
 
 fn app_with(fragment: &str) -> Harness<'static, RotlabApp> {
-    let fragment = fragment.to_owned();
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 720.0])
-        .wgpu()
-        .build_eframe(move |cc| RotlabApp::new(cc, Some(&fragment)));
-    harness.run_steps(4);
-    harness
+    common::app(fragment)
 }
 
 #[test]

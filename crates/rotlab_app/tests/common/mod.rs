@@ -4,7 +4,7 @@
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use rotlab_app::RotlabApp;
 
 /// The whole app in a 1280×720 window (wgpu: lavapipe in CI) with `fragment` applied.
@@ -49,4 +49,39 @@ pub fn label_number(harness: &Harness<'_, RotlabApp>, prefix: &str) -> f64 {
         .trim_end_matches('°')
         .parse()
         .unwrap_or_else(|e| panic!("'{text}': {e}"))
+}
+
+/// The stored quaternion (w, x, y, z) of the app's rotation.
+pub fn wxyz(harness: &Harness<'_, RotlabApp>) -> [f64; 4] {
+    harness.state().state.world_from_body().wxyz()
+}
+
+/// The number a slider or numeric field shows, found by its label.
+pub fn number(harness: &Harness<'_, RotlabApp>, role: Role, label: &str) -> f64 {
+    harness
+        .get_by_role_and_label(role, label)
+        .accesskit_node()
+        .numeric_value()
+        .unwrap_or(f64::NAN)
+}
+
+/// The value of the slider called `label`.
+pub fn slider(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
+    number(harness, Role::Slider, label)
+}
+
+/// The value of the numeric field called `label`.
+pub fn field(harness: &Harness<'_, RotlabApp>, label: &str) -> f64 {
+    number(harness, Role::SpinButton, label)
+}
+
+/// Whether some text on screen contains `needle`.
+pub fn shows(harness: &Harness<'_, RotlabApp>, needle: &str) -> bool {
+    harness
+        .query_all_by(|node| {
+            node.value().is_some_and(|v| v.contains(needle))
+                || node.label().is_some_and(|v| v.contains(needle))
+        })
+        .next()
+        .is_some()
 }

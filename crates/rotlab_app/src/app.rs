@@ -8,7 +8,10 @@ use crate::command::{self, Command};
 use crate::labs::Labs;
 use crate::platform;
 use crate::scene::{self, OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit, Edits, EmbedMode, FragmentError, Preset, Snapshot, api};
+use crate::state::{
+    AppState, Edit, Edits, EmbedMode, FragmentError, Gesture, GivenEuler, Preset, Snapshot, Target,
+    api,
+};
 use crate::ui::{self, PanelState};
 
 /// How many frame times [`RotlabApp::frame_ms`] keeps.
@@ -54,6 +57,8 @@ pub struct RotlabApp {
     /// coming (eframe captures a frame later, and on WebGL2 the read-back completes only in a
     /// later frame's submit), for at most [`SCREENSHOT_WAIT_S`] after the request.
     screenshot: Option<PendingScreenshot>,
+    /// The scene's handles this frame: each ring's angle index and a point that grabs it.
+    handles: Vec<(usize, egui::Pos2)>,
     /// The page's address bar (web), kept showing the state's fragment.
     address_bar: platform::AddressBar,
     ctx: egui::Context,
@@ -85,6 +90,7 @@ impl RotlabApp {
             dark: true,
             scene_rect: egui::Rect::NOTHING,
             screenshot: None,
+            handles: Vec::new(),
             address_bar: platform::AddressBar::new(),
             ctx: cc.egui_ctx.clone(),
         };
@@ -104,6 +110,40 @@ impl RotlabApp {
         let edits = AppState::fragment_edits(fragment)?;
         self.apply_all(edits);
         Ok(())
+    }
+
+    /// `rotlab.handles()`: for every handle visible now, its id (`ring:0`, `ring:1`, `ring:2`:
+    /// the rings of the convention's first, second and third angle) and a point on it in CSS
+    /// pixels from the page's top-left where a press grabs it.
+    #[must_use]
+    pub fn handles(&self) -> Vec<(String, [f32; 2])> {
+        let zoom = self.ctx.zoom_factor();
+        let mut out: Vec<(String, [f32; 2])> = self
+            .handles
+            .iter()
+            .map(|&(i, p)| (format!("ring:{i}"), [p.x * zoom, p.y * zoom]))
+            .collect();
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        out
+    }
+
+    /// `rotlab.project([x, y, z])`: CSS pixels of a world point in the main scene, `None` when it
+    /// is behind the camera or no scene is drawn.
+    #[must_use]
+    pub fn project(&self, world: [f64; 3]) -> Option<[f32; 2]> {
+        let rect = self.scene_rect;
+        if !rect.is_positive() {
+            return None;
+        }
+        let uv = self
+            .camera
+            .matrices(rect.aspect_ratio())
+            .project(glam::DVec3::from_array(world).as_vec3())?;
+        let zoom = self.ctx.zoom_factor();
+        Some([
+            (rect.min.x + uv.x * rect.width()) * zoom,
+            (rect.min.y + uv.y * rect.height()) * zoom,
+        ])
     }
 
     /// A `hashchange`: applies the fragment and shows any error in the panel.
@@ -164,7 +204,7 @@ impl RotlabApp {
     }
 
     /// The central panel: the running lab's picture, or the 3D scene of the rotation.
-    fn central_panel(&mut self, ui: &mut egui::Ui, snapshot: &Snapshot) {
+    fn central_panel(&mut self, ui: &mut egui::Ui, snapshot: &Snapshot, edits: &mut Edits) {
         let frame = scene::unfilled(egui::Frame::central_panel(ui.style()));
         egui::CentralPanel::default().frame(frame).show(ui, |ui| {
             let drawn = self
@@ -173,12 +213,18 @@ impl RotlabApp {
                 .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
             if drawn {
                 self.scene_rect = ui.max_rect();
+                self.handles.clear();
             } else {
                 let desc = SceneDesc {
                     euler_angles: snapshot.euler_degrees.map(f64::to_radians),
                     ..SceneDesc::new(self.state.world_from_body(), snapshot.convention)
                 };
-                self.scene_rect = scene::show(ui, &mut self.camera, &desc).rect;
+                let output = scene::show_with_handles(ui, &mut self.camera, &desc);
+                self.scene_rect = output.response.rect;
+                self.handles = output.handles;
+                if let Some(turn) = output.turn {
+                    edits.push(ring_turn_edit(snapshot, turn));
+                }
             }
         });
     }
@@ -217,6 +263,30 @@ impl RotlabApp {
             }
         }
     }
+}
+
+/// The edit a ring drag makes: the shown Euler angles with the ring's angle turned, the other two
+/// kept exactly; one gesture from press to release. The first and third angles wrap into
+/// (−180°, 180°], the middle one stops at the ends of its range (as its slider does).
+fn ring_turn_edit(snapshot: &Snapshot, turn: scene::RingTurn) -> Edit {
+    let conv = snapshot.convention;
+    let mut degrees = snapshot.euler_degrees;
+    let i = turn.angle_index;
+    let (lo, hi) = conv.angle_range_degrees(i);
+    let turned = degrees[i] + turn.radians.to_degrees();
+    degrees[i] = if i == 1 {
+        turned.clamp(lo, hi)
+    } else {
+        let wrapped = (turned + 180.0).rem_euclid(360.0) - 180.0;
+        if wrapped == -180.0 { 180.0 } else { wrapped }
+    };
+    Edit::Gesture(
+        Gesture::new(("ring", i), turn.started),
+        Target::Euler(GivenEuler {
+            convention: conv,
+            degrees,
+        }),
+    )
 }
 
 /// The name the JS API reports for a wgpu backend.
@@ -302,7 +372,7 @@ impl eframe::App for RotlabApp {
                 });
         }
 
-        self.central_panel(ui, &snapshot);
+        self.central_panel(ui, &snapshot, &mut edits);
         if self.show_help {
             chrome::help_window(ui.ctx(), &mut self.show_help);
         }

@@ -48,8 +48,10 @@ impl OrbitCamera {
         };
         let far = self.distance + 20.0;
         let proj = glam::camera::rh::proj::directx::perspective(FOV_Y, aspect, 0.05, far);
+        let view_proj = proj * view;
         CameraMatrices {
-            view_proj: proj * view,
+            view_proj,
+            clip_to_world: view_proj.inverse(),
             eye,
         }
     }
@@ -60,6 +62,8 @@ impl OrbitCamera {
 pub struct CameraMatrices {
     /// Clip from world (wgpu clip space: z in 0..1).
     pub view_proj: Mat4,
+    /// World from clip: the inverse of [`Self::view_proj`] (for pointer rays).
+    pub clip_to_world: Mat4,
     /// Camera position in world coordinates.
     pub eye: Vec3,
 }
@@ -76,6 +80,16 @@ impl CameraMatrices {
         let ndc = clip.xy() / clip.w;
         Some(Vec2::new(0.5 + 0.5 * ndc.x, 0.5 - 0.5 * ndc.y))
     }
+
+    /// The ray from the eye through normalised viewport coordinates `uv` (0..1, y down), as the
+    /// inverse of [`Self::project`]: its origin and unit direction.
+    #[must_use]
+    pub fn ray(&self, uv: Vec2) -> (Vec3, Vec3) {
+        let ndc = Vec2::new(2.0 * uv.x - 1.0, 1.0 - 2.0 * uv.y);
+        let far = self.clip_to_world * ndc.extend(1.0).extend(1.0);
+        let far = far.xyz() / far.w;
+        (self.eye, (far - self.eye).normalize_or_zero())
+    }
 }
 
 #[cfg(test)]
@@ -90,6 +104,22 @@ mod tests {
         let up = m.project(Vec3::Z).expect("in front");
         assert!(up.y < 0.5, "world z points up on screen");
         assert!(m.project(m.eye * 2.0).is_none());
+    }
+
+    #[test]
+    fn a_ray_passes_through_the_point_it_was_cast_at() {
+        let m = OrbitCamera::default().matrices(16.0 / 9.0);
+        for world in [
+            Vec3::ZERO,
+            Vec3::new(1.0, -0.5, 0.8),
+            Vec3::new(-2.0, 1.0, -1.0),
+        ] {
+            let uv = m.project(world).expect("in front");
+            let (origin, dir) = m.ray(uv);
+            let to = world - origin;
+            let off_ray = (to - dir * to.dot(dir)).length();
+            assert!(off_ray < 1e-4, "{world}: {off_ray}");
+        }
     }
 
     #[test]

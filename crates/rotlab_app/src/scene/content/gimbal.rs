@@ -12,7 +12,7 @@ use crate::scene::SceneDesc;
 use crate::scene::mesh::Mesh;
 
 /// Gimbal ring radii, outer ring first, and their tube radius.
-pub(super) const RING_RADII: [f64; 3] = [2.4, 2.1, 1.8];
+pub(in crate::scene) const RING_RADII: [f64; 3] = [2.4, 2.1, 1.8];
 pub(super) const RING_TUBE: f32 = 0.035;
 /// Where along each ring (radians from its bead) its angle label goes.
 const RING_LABEL_PARAMETER: f64 = 0.45;
@@ -20,7 +20,7 @@ const RING_LABEL_PARAMETER: f64 = 0.45;
 pub const LOCK_WARNING_MARGIN: f64 = 10.0 * std::f64::consts::PI / 180.0;
 
 /// The two unit axes spanning the plane perpendicular to `axis`, in cyclic order.
-fn plane_of(axis: Axis) -> (DVec3, DVec3) {
+pub(in crate::scene) fn plane_of(axis: Axis) -> (DVec3, DVec3) {
     match axis {
         Axis::X => (DVec3::Y, DVec3::Z),
         Axis::Y => (DVec3::Z, DVec3::X),
@@ -30,7 +30,7 @@ fn plane_of(axis: Axis) -> (DVec3, DVec3) {
 
 /// The ring's spin axis in world coordinates. Turning about its own axis leaves it fixed, so it
 /// is the ring frame applied to the axis (the same as the parent frame applied to it).
-pub(super) fn spin_axis_world(ring: &GimbalRing) -> DVec3 {
+pub(in crate::scene) fn spin_axis_world(ring: &GimbalRing) -> DVec3 {
     ring.frame.apply(ring.axis.unit())
 }
 

@@ -3,6 +3,8 @@
 //   rotlab.state()            plain object with every view of the current rotation
 //   rotlab.set(fragment)      applies the URL-fragment grammar; null on success, else an error string
 //   rotlab.on("change", f)    calls f(state) after every change of the state; returns an unsubscribe function
+//   rotlab.handles()          [{ id, x, y }]: a point (CSS pixels) on every grabbable handle shown now
+//   rotlab.project([x,y,z])   [x, y] CSS pixels of a world point in the main scene (null if behind the camera)
 // A parent page (rotlab in an iframe) uses the same API through postMessage; see README "Embedding".
 import init, { WebHandle } from './pkg/rotlab.js';
 
@@ -94,6 +96,15 @@ window.rotlab = Object.freeze({
   },
   frameTimesMs() {
     return handle ? Array.from(handle.frame_times_ms()) : [];
+  },
+  handles() {
+    const json = handle && handle.handles_json();
+    return json ? JSON.parse(json) : [];
+  },
+  project(point) {
+    if (!handle || !Array.isArray(point) || point.length !== 3) return null;
+    const xy = handle.project(Number(point[0]), Number(point[1]), Number(point[2]));
+    return xy ? Array.from(xy) : null;
   },
   set(text) {
     if (!handle) return 'rotlab is not running yet (wait for rotlab.ready)';

@@ -127,6 +127,23 @@ impl RotlabApp {
         out
     }
 
+    /// [`Self::handles`] as the JSON array `rotlab.handles()` returns.
+    #[must_use]
+    pub fn handles_json(&self) -> String {
+        #[derive(serde::Serialize)]
+        struct Handle {
+            id: String,
+            x: f32,
+            y: f32,
+        }
+        let handles: Vec<Handle> = self
+            .handles()
+            .into_iter()
+            .map(|(id, [x, y])| Handle { id, x, y })
+            .collect();
+        serde_json::to_string(&handles).unwrap_or_else(|_| "[]".to_owned())
+    }
+
     /// `rotlab.project([x, y, z])`: CSS pixels of a world point in the main scene, `None` when it
     /// is behind the camera or no scene is drawn.
     #[must_use]

@@ -82,6 +82,23 @@ impl WebHandle {
             .map(|app| app.state_json())
     }
 
+    /// `rotlab.handles()` as JSON: `[{ "id": "ring:0", "x": …, "y": … }, …]` (CSS pixels).
+    #[must_use]
+    pub fn handles_json(&self) -> Option<String> {
+        self.runner
+            .app_mut::<RotlabApp>()
+            .map(|app| app.handles_json())
+    }
+
+    /// `rotlab.project([x, y, z])`: CSS pixels of a world point, `None` behind the camera.
+    #[must_use]
+    pub fn project(&self, x: f64, y: f64, z: f64) -> Option<Vec<f32>> {
+        self.runner
+            .app_mut::<RotlabApp>()
+            .and_then(|app| app.project([x, y, z]))
+            .map(|p| p.to_vec())
+    }
+
     /// `rotlab.set(fragment)`: `None` on success, else the error message (state unchanged).
     #[must_use]
     pub fn set(&self, fragment: &str) -> Option<String> {

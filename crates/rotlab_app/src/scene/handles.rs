@@ -132,20 +132,78 @@ pub fn pick(
         .map(|(k, _, w)| (k, w))
 }
 
-/// The angle (radians) a pointer move from `from` to `to` turns a ring about its spin `axis`,
-/// right-handed: a move counter-clockwise as seen from the tip of the axis is positive. The
-/// pointer ray is intersected with the ring's plane; where the ring is seen nearly edge-on the
-/// move along the ring's screen tangent at `grabbed` (a world point of the ring) is used.
+/// The angle (radians) of a world point of the ring about its spin axis, from a reference
+/// direction fixed in the world (the same for every frame of a drag).
+#[must_use]
+pub fn angle_of(ring: &RingOnScreen, world: Vec3) -> f32 {
+    let (r0, r1) = ring.axis.any_orthonormal_pair();
+    world.dot(r1).atan2(world.dot(r0))
+}
+
+/// The angle of the ring's outline point nearest `p` on screen; where the outline passes `p`
+/// twice about as near (3 points: a ring seen edge-on), the pass nearest `prefer`.
+fn outline_angle(ring: &RingOnScreen, p: egui::Pos2, prefer: f32) -> Option<f32> {
+    let n = ring.screen.len();
+    let candidates: Vec<(f32, f32)> = (0..n)
+        .filter_map(|j| {
+            let (a, b) = (ring.screen[j]?, ring.screen[(j + 1) % n]?);
+            let ab = b - a;
+            let t = if ab.length_sq() > 0.0 {
+                ((p - a).dot(ab) / ab.length_sq()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let world = ring.world[j].lerp(ring.world[(j + 1) % n], t);
+            Some(((a + t * ab).distance(p), angle_of(ring, world)))
+        })
+        .collect();
+    let nearest = candidates.iter().map(|c| c.0).fold(f32::INFINITY, f32::min);
+    // Each pass of the outline near `p` is one local minimum of the distance; of those, the
+    // one on the side held (a wider band would lag behind where the outline is foreshortened).
+    let m = candidates.len();
+    (0..m)
+        .filter(|&j| {
+            let d = candidates[j].0;
+            d <= candidates[(j + m - 1) % m].0 && d <= candidates[(j + 1) % m].0
+        })
+        .map(|j| candidates[j])
+        .filter(|c| c.0 <= nearest + 3.0)
+        .min_by(|a, b| {
+            wrap(a.1 - prefer)
+                .abs()
+                .total_cmp(&wrap(b.1 - prefer).abs())
+        })
+        .map(|c| c.1)
+}
+
+/// An angle difference wrapped into (−π, π].
+fn wrap(a: f32) -> f32 {
+    let w = (a + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI;
+    if w <= -std::f32::consts::PI {
+        w + std::f32::consts::TAU
+    } else {
+        w
+    }
+}
+
+/// The angle (radians) a pointer move from `from` to `to` turns `ring` about its spin axis,
+/// right-handed: a move counter-clockwise as seen from the tip of the axis is positive. `grabbed`
+/// is the angle ([`angle_of`]) of the ring's point held by the pointer.
+///
+/// The pointer ray is intersected with the ring's plane. Where the ring is seen nearly edge-on,
+/// that intersection jumps about, so the angle of the outline point nearest the pointer is used
+/// instead (of the two a thin ellipse offers, the one on the side being held).
 #[must_use]
 pub fn turn(
     camera: &OrbitCamera,
     rect: egui::Rect,
-    axis: Vec3,
-    grabbed: Vec3,
+    ring: &RingOnScreen,
+    grabbed: f32,
     from: egui::Pos2,
     to: egui::Pos2,
 ) -> f32 {
     let m = camera.matrices(rect.aspect_ratio());
+    let axis = ring.axis;
     let on_plane = |p: egui::Pos2| {
         let (origin, dir) = m.ray(to_uv(rect, p));
         let facing = axis.dot(dir);
@@ -161,17 +219,10 @@ pub fn turn(
     {
         return axis.dot(a.cross(b)).atan2(a.dot(b));
     }
-    // Edge-on: 0.01 rad along the ring moves the grabbed point by `tangent` on screen.
-    let step = 0.01;
-    let ahead = grabbed + step * axis.cross(grabbed);
-    let (Some(g), Some(h)) = (to_screen(&m, rect, grabbed), to_screen(&m, rect, ahead)) else {
+    let Some(a) = outline_angle(ring, from, grabbed) else {
         return 0.0;
     };
-    let tangent = h - g;
-    if tangent.length_sq() < 1e-6 {
-        return 0.0;
-    }
-    step * (to - from).dot(tangent) / tangent.length_sq()
+    outline_angle(ring, to, a).map_or(0.0, |b| wrap(b - a))
 }
 
 /// For each ring, a point on its outline where a press grabs that ring and no other (the point
@@ -257,7 +308,7 @@ mod tests {
         let mut total = 0.0;
         for step in 0..9 {
             let (a, b) = (f64::from(step) * 10.0, f64::from(step + 1) * 10.0);
-            total += turn(&camera, rect(), outer.axis, outer.world[0], at(a), at(b));
+            total += turn(&camera, rect(), outer, 0.0, at(a), at(b));
         }
         assert!(
             (total.to_degrees() - 90.0).abs() < 0.5,
@@ -267,7 +318,7 @@ mod tests {
     }
 
     #[test]
-    fn an_edge_on_ring_turns_by_the_drag_along_its_tangent() {
+    fn an_edge_on_ring_follows_the_pointer_along_its_outline() {
         // From the side (pitch 0) the z ring is a line: the drag along it still turns it.
         let camera = OrbitCamera {
             yaw: 0.0,
@@ -280,24 +331,31 @@ mod tests {
         let near = Vec3::new(2.4, 0.0, 0.0);
         let m = camera.matrices(rect().aspect_ratio());
         let p = to_screen(&m, rect(), near).expect("in front");
-        let right = turn(
-            &camera,
-            rect(),
-            outer.axis,
-            near,
-            p,
-            p + egui::vec2(30.0, 0.0),
-        );
+        let held = angle_of(outer, near);
+        let right = turn(&camera, rect(), outer, held, p, p + egui::vec2(30.0, 0.0));
         // Moving right on screen at the near point is +y in the world: counter-clockwise about z.
         assert!(right > 0.05, "{right}");
-        let left = turn(
-            &camera,
-            rect(),
-            outer.axis,
-            near,
-            p,
-            p - egui::vec2(30.0, 0.0),
+        let left = turn(&camera, rect(), outer, held, p, p - egui::vec2(30.0, 0.0));
+        assert!((left + right).abs() < 1e-3, "{left} {right}");
+        // Along the line to the point 60° on (still on the near side of the ring, which an
+        // edge-on ring shows twice): the ring turns by 60°.
+        let sixty = 60f32.to_radians();
+        let target = Vec3::new(2.4 * sixty.cos(), 2.4 * sixty.sin(), 0.0);
+        let end = to_screen(&m, rect(), target).expect("in front");
+        let mut total = 0.0;
+        let mut held = held;
+        let steps = 20;
+        for k in 0..steps {
+            let a = p + (end - p) * (k as f32 / steps as f32);
+            let b = p + (end - p) * ((k + 1) as f32 / steps as f32);
+            let d = turn(&camera, rect(), outer, held, a, b);
+            held += d;
+            total += d;
+        }
+        assert!(
+            (total.to_degrees() - 60.0).abs() < 1.0,
+            "{}",
+            total.to_degrees()
         );
-        assert!((left + right).abs() < 1e-4);
     }
 }

@@ -212,8 +212,11 @@ pub struct SceneOutput {
 struct Grab {
     position: usize,
     angle_index: usize,
-    axis: glam::Vec3,
-    grabbed: glam::Vec3,
+    /// The angle ([`handles::angle_of`]) of the ring point the pointer holds.
+    held: f32,
+    /// Where the pointer was when the ring last turned (the press itself, at first: egui
+    /// reports a drag only once the pointer has moved a few points, and that move counts too).
+    last: egui::Pos2,
     started: u64,
 }
 
@@ -258,8 +261,8 @@ pub fn show_with_handles(
             grab = Some(Grab {
                 position: k,
                 angle_index: rings[k].angle_index,
-                axis: rings[k].axis,
-                grabbed,
+                held: handles::angle_of(&rings[k], grabbed),
+                last: p,
                 started: ui.ctx().cumulative_pass_nr(),
             });
         }
@@ -269,9 +272,12 @@ pub fn show_with_handles(
         *camera = OrbitCamera::default();
     } else if response.dragged() {
         let drag = response.drag_delta();
-        match (grab, pointer) {
+        match (grab.as_mut(), pointer) {
             (Some(g), Some(now)) => {
-                let radians = handles::turn(camera, rect, g.axis, g.grabbed, now - drag, now);
+                let ring = &rings[g.position];
+                let radians = handles::turn(camera, rect, ring, g.held, g.last, now);
+                g.held += radians;
+                g.last = now;
                 if radians != 0.0 {
                     turn = Some(RingTurn {
                         angle_index: g.angle_index,

@@ -1,0 +1,152 @@
+//! The gimbal rings as handles, in the whole app: a pointer drag on a ring turns that ring's angle
+//! only, in the right-handed sense, by the angle swept; one drag is one undo entry; a drag on
+//! empty space still orbits.
+
+mod common;
+
+use common::{app, slider};
+use egui_kittest::Harness;
+use rotlab_app::RotlabApp;
+use rotlab_core::{DVec3, EulerConvention, Rotation};
+
+/// The ring radii the gimbal draws, outer ring first (`scene/content/gimbal.rs`).
+const RING_RADII: [f64; 3] = [2.4, 2.1, 1.8];
+
+fn angles(harness: &Harness<'_, RotlabApp>) -> [f64; 3] {
+    ["α", "β", "γ"].map(|name| slider(harness, name))
+}
+
+/// The screen point (points) of the ring of angle `i` at parameter `t` (radians from the ring's
+/// zero direction, counter-clockwise about its spin axis).
+fn ring_point(harness: &Harness<'_, RotlabApp>, i: usize, t: f64) -> Option<egui::Pos2> {
+    let app = harness.state();
+    let conv = app.state.convention();
+    let chain = conv.gimbal_chain(app.state.euler_degrees().map(f64::to_radians));
+    let position = chain.iter().position(|r| r.angle_index == i)?;
+    let ring = chain[position];
+    let axis = ring.axis.unit();
+    // The ring's plane, in its own frame: (u, v, axis) right-handed.
+    let u = DVec3::new(axis.y, axis.z, axis.x);
+    let v = axis.cross(u);
+    let world = ring
+        .frame
+        .apply(RING_RADII[position] * (t.cos() * u + t.sin() * v));
+    app.project(world.to_array()).map(|[x, y]| egui::pos2(x, y))
+}
+
+/// Drags the ring of angle `i` by `sweep` degrees along its outline, starting at its grab point.
+/// The target points are fixed in the world: the ring turns with the drag, so a point of the
+/// circle seen now at parameter t was at t + (the angle turned so far) before.
+fn drag_ring(harness: &mut Harness<'_, RotlabApp>, i: usize, sweep: f64) {
+    let id = format!("ring:{i}");
+    let (_, [x, y]) = harness
+        .state()
+        .handles()
+        .into_iter()
+        .find(|(h, _)| *h == id)
+        .expect("the ring has a handle");
+    let grab = egui::pos2(x, y);
+    let start_angle = angles(harness)[i];
+    let t0 = (0..720)
+        .map(|d| (f64::from(d) * 0.5).to_radians())
+        .min_by(|&a, &b| {
+            let da = ring_point(harness, i, a).map_or(f32::INFINITY, |p| p.distance(grab));
+            let db = ring_point(harness, i, b).map_or(f32::INFINITY, |p| p.distance(grab));
+            da.total_cmp(&db)
+        })
+        .expect("some point");
+    let start = ring_point(harness, i, t0).expect("in front");
+    harness.hover_at(start);
+    harness.run();
+    harness.drag_at(start);
+    harness.run();
+    let steps = 12;
+    let mut last = start;
+    for k in 1..=steps {
+        let swept = (sweep * f64::from(k) / f64::from(steps)).to_radians();
+        let turned = (angles(harness)[i] - start_angle).to_radians();
+        if let Some(p) = ring_point(harness, i, t0 + swept - turned) {
+            last = p;
+        }
+        harness.hover_at(last);
+        harness.run();
+    }
+    harness.drop_at(last);
+    harness.run();
+}
+
+fn check_ring(fragment: &str, i: usize, sweep: f64) {
+    let mut harness = app(fragment);
+    let before = angles(&harness);
+    let rotation_before = harness.state().state.world_from_body();
+    drag_ring(&mut harness, i, sweep);
+    let after = angles(&harness);
+    for j in 0..3 {
+        if j == i {
+            let turned = after[j] - before[j];
+            assert!(
+                (turned - sweep).abs() < 1.0,
+                "{fragment}: angle {j} turned by {turned}°, the drag swept {sweep}°"
+            );
+        } else {
+            assert_eq!(after[j], before[j], "{fragment}: angle {j} must not move");
+        }
+    }
+    // The state reports what the panel shows, and the rotation is the one the angles make.
+    let conv = harness.state().state.convention();
+    let want = Rotation::from_euler(conv, after.map(f64::to_radians)).expect("finite");
+    assert!(
+        harness
+            .state()
+            .state
+            .world_from_body()
+            .approx_eq(&want, 1e-12)
+    );
+    // One drag, one undo entry.
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().state.world_from_body().wxyz(),
+        rotation_before.wxyz(),
+        "{fragment}: one undo undoes the whole ring drag"
+    );
+}
+
+#[test]
+fn dragging_each_ring_turns_only_its_angle_by_the_angle_swept() {
+    check_ring("euler=xyz,30,20,40", 2, 90.0);
+    check_ring("euler=xyz,30,20,40", 0, -90.0);
+    check_ring("euler=xyz,30,20,40", 1, 50.0);
+}
+
+#[test]
+fn rings_of_an_intrinsic_and_a_proper_convention_turn_their_angles() {
+    check_ring("euler=ZYX,40,-25,130", 0, 60.0);
+    check_ring("euler=zxz,30,50,-60", 2, -70.0);
+    check_ring("euler=zxz,30,50,-60", 1, 30.0);
+}
+
+#[test]
+fn a_drag_on_empty_space_orbits() {
+    let mut harness = app("euler=xyz,30,20,40");
+    let before = harness.state().state.world_from_body();
+    let yaw = harness.state().state_json();
+    // The top-right corner of the scene holds no ring.
+    let start = egui::pos2(1180.0, 120.0);
+    harness.hover_at(start);
+    harness.run();
+    harness.drag_at(start);
+    harness.run();
+    for k in 1..=5 {
+        harness.hover_at(start + egui::vec2(-20.0 * k as f32, 0.0));
+        harness.run();
+    }
+    harness.drop_at(start + egui::vec2(-100.0, 0.0));
+    harness.run();
+    assert_eq!(
+        harness.state().state.world_from_body().wxyz(),
+        before.wxyz()
+    );
+    assert_ne!(harness.state().state_json(), yaw, "the camera orbited");
+    assert!(!EulerConvention::NOTES_XYZ.is_proper());
+}

@@ -1,0 +1,131 @@
+// The edit stream in the real page: a slider dragged with real mouse events is one undo entry,
+// and the Euler angles a link, rotlab.set or a tour step gives are the ones shown and reported.
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, open, closeAll, settle, screenshot } from './harness.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+afterEach(closeAll);
+after(async () => { await browser?.close(); });
+
+const state = (page) => page.evaluate(() => window.rotlab.state());
+
+/// Where the α slider's rail is on a 1280×720 page (the panel's first slider; its handle sits in
+/// the middle of the rail at α = 0).
+async function alphaRail(page) {
+  // The rail is found by dragging: a press in the middle of the rail changes nothing at α = 0,
+  // and a small move right raises α. Scan down the panel for the first row where it does.
+  for (let y = 260; y <= 340; y += 4) {
+    await page.mouse.move(89, y);
+    await page.mouse.down();
+    await page.mouse.move(99, y, { steps: 2 });
+    await page.mouse.up();
+    await settle(page);
+    const s = await state(page);
+    if (s.euler.degrees[0] > 0.5 && s.euler.degrees[1] === 0 && s.euler.degrees[2] === 0) {
+      await page.keyboard.press('Control+z');
+      await settle(page);
+      return y;
+    }
+    if (s.quaternion[0] !== 1) {
+      await page.evaluate(() => window.rotlab.set('q=1,0,0,0'));
+    }
+  }
+  throw new Error('no α slider found on the panel');
+}
+
+test('one drag of the α slider is one undo entry', async () => {
+  const { page, errors } = await open(browser);
+  const y = await alphaRail(page);
+  const start = await state(page);
+  assert.deepEqual(start.quaternion, [1, 0, 0, 0]);
+
+  // One stroke in many frames: the rotation follows every frame.
+  await page.mouse.move(89, y);
+  await page.mouse.down();
+  const seen = new Set();
+  for (let i = 1; i <= 8; i++) {
+    await page.mouse.move(89 + 6 * i, y);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    seen.add((await state(page)).euler.degrees[0]);
+  }
+  await page.mouse.up();
+  await settle(page);
+  const dragged = await state(page);
+  assert.ok(dragged.euler.degrees[0] > 20, `α after the drag: ${dragged.euler.degrees[0]}`);
+  assert.ok(seen.size >= 6, `the body followed the drag live (${seen.size} distinct α)`);
+  await screenshot(page, 'edits-alpha-dragged');
+
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  const undone = await state(page);
+  assert.deepEqual(undone.quaternion, [1, 0, 0, 0], 'one Ctrl+Z undoes the whole drag');
+  assert.deepEqual(undone.euler.degrees, [0, 0, 0]);
+
+  await page.keyboard.press('Control+Shift+z');
+  await settle(page);
+  assert.deepEqual((await state(page)).euler.degrees, dragged.euler.degrees, 'redo brings it back whole');
+  assert.deepEqual(errors, []);
+});
+
+test('euler=xyz,30,90,20 shows and reports (30, 90, 20): by link, rotlab.set and the tour', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,90,20' });
+  let s = await state(page);
+  assert.deepEqual(s.euler, { seq: 'xyz', degrees: [30, 90, 20] }, 'by link');
+  assert.equal(s.gimbal_lock.locked, true);
+  await settle(page);
+  await screenshot(page, 'edits-given-angles-at-lock');
+
+  assert.equal(await page.evaluate(() => window.rotlab.set('euler=xyz,0,0,0')), null);
+  assert.equal(await page.evaluate(() => window.rotlab.set('euler=xyz,30,90,20')), null);
+  s = await state(page);
+  assert.deepEqual(s.euler, { seq: 'xyz', degrees: [30, 90, 20] }, 'by rotlab.set');
+
+  // The tour's gimbal-lock step (step 5) is a preset given by these angles.
+  assert.equal(await page.evaluate(() => window.rotlab.set('lab=tour')), null);
+  await settle(page);
+  for (let i = 0; i < 4; i++) {
+    await page.keyboard.press('n');
+    await settle(page);
+  }
+  s = await state(page);
+  assert.equal(s.lab, 'tour');
+  assert.deepEqual(s.euler, { seq: 'xyz', degrees: [30, 90, 20] }, 'by the tour');
+  assert.deepEqual(errors, []);
+});
+
+test('a gimbal ring dragged with the mouse turns its angle only, as one undo entry', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,40' });
+  await settle(page);
+  const handles = await page.evaluate(() => window.rotlab.handles());
+  assert.deepEqual(handles.map((h) => h.id), ['ring:0', 'ring:1', 'ring:2']);
+  const before = await state(page);
+  // The origin projects into the middle of the scene (right of the panel).
+  const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));
+  assert.ok(cx > 340 && cx < 1280 && cy > 30 && cy < 720, `origin at ${cx}, ${cy}`);
+  assert.equal(await page.evaluate(() => window.rotlab.project([100, 0, 0])), null, 'behind the camera');
+
+  // Drag the α ring (ring:0) round the origin: a quarter circle about the ring's screen centre.
+  const ring = handles.find((h) => h.id === 'ring:0');
+  await page.mouse.move(ring.x, ring.y);
+  await page.mouse.down();
+  const r = Math.hypot(ring.x - cx, ring.y - cy);
+  const a0 = Math.atan2(ring.y - cy, ring.x - cx);
+  for (let k = 1; k <= 10; k++) {
+    const a = a0 + (k / 10) * 0.8;
+    await page.mouse.move(cx + r * Math.cos(a), cy + r * Math.sin(a));
+  }
+  await page.mouse.up();
+  await settle(page);
+  const after = await state(page);
+  assert.ok(Math.abs(after.euler.degrees[0] - before.euler.degrees[0]) > 5, `α moved: ${after.euler.degrees}`);
+  assert.equal(after.euler.degrees[1], 20, 'β kept exactly');
+  assert.equal(after.euler.degrees[2], 40, 'γ kept exactly');
+  await screenshot(page, 'edits-ring-dragged');
+
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await state(page)).euler.degrees, [30, 20, 40], 'one undo undoes the ring drag');
+  assert.deepEqual(errors, []);
+});

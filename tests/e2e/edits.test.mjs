@@ -2,7 +2,7 @@
 // and the Euler angles a link, rotlab.set or a tour step gives are the ones shown and reported.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, BASE_URL } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -128,4 +128,52 @@ test('a gimbal ring dragged with the mouse turns its angle only, as one undo ent
   await settle(page);
   assert.deepEqual((await state(page)).euler.degrees, [30, 20, 40], 'one undo undoes the ring drag');
   assert.deepEqual(errors, []);
+});
+
+test('the body dragged from its centre turns with the arcball, as one undo entry', async () => {
+  const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,40' });
+  await settle(page);
+  const before = await state(page);
+  const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(cx + 8 * k, cy - 3 * k);
+  await screenshot(page, 'edits-arcball-dragging');
+  await page.mouse.up();
+  await settle(page);
+  const after = await state(page);
+  assert.notDeepEqual(after.quaternion, before.quaternion, 'the body turned');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  assert.deepEqual((await state(page)).quaternion, before.quaternion, 'one undo undoes the drag');
+  assert.deepEqual(errors, []);
+});
+
+test('on a phone a finger on a ring turns it (390×844, touch)', async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(`${BASE_URL}?backend=webgl2#euler=xyz,30,20,40`);
+  await page.evaluate(() => window.rotlab.ready);
+  await settle(page);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  const ring = (await page.evaluate(() => window.rotlab.handles())).find((h) => h.id === 'ring:2');
+  assert.ok(ring, 'the γ ring has a handle on the phone');
+  const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));
+  const r = Math.hypot(ring.x - cx, ring.y - cy);
+  const a0 = Math.atan2(ring.y - cy, ring.x - cx);
+  await touch('touchStart', [[ring.x, ring.y]]);
+  for (let k = 1; k <= 10; k++) {
+    const a = a0 + (k / 10) * 0.6;
+    await touch('touchMove', [[cx + r * Math.cos(a), cy + r * Math.sin(a)]]);
+  }
+  await touch('touchEnd', []);
+  await page.waitForFunction(() => window.rotlab.state().euler.degrees[2] !== 40);
+  const s = await page.evaluate(() => window.rotlab.state());
+  assert.deepEqual([s.euler.degrees[0], s.euler.degrees[1]], [30, 20], 'only γ turned');
+  const intervention = /Unable to preventDefault inside passive event listener/;
+  assert.deepEqual(errors.filter((e) => !intervention.test(e)), []);
+  await context.close();
 });

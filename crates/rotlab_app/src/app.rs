@@ -242,6 +242,13 @@ impl RotlabApp {
                 if let Some(turn) = output.turn {
                     edits.push(ring_turn_edit(snapshot, turn));
                 }
+                if let Some(body) = output.body {
+                    edits.push(Edit::Gesture(
+                        Gesture::new("body", body.started),
+                        Target::Rotation(body.rotation),
+                    ));
+                }
+                self.panel.set_body_dragging(output.body_held);
             }
         });
     }
@@ -282,28 +289,37 @@ impl RotlabApp {
     }
 }
 
-/// The edit a ring drag makes: the shown Euler angles with the ring's angle turned, the other two
-/// kept exactly; one gesture from press to release. The first and third angles wrap into
-/// (−180°, 180°], the middle one stops at the ends of its range (as its slider does).
+/// Degrees a ring snaps to while Ctrl is held.
+const RING_SNAP_DEGREES: f64 = 5.0;
+
+/// The edit a ring drag makes: the shown Euler angles with the ring's angle set to what the drag
+/// asks for, the other two kept exactly; one gesture from press to release.
 fn ring_turn_edit(snapshot: &Snapshot, turn: scene::RingTurn) -> Edit {
-    let conv = snapshot.convention;
     let mut degrees = snapshot.euler_degrees;
-    let i = turn.angle_index;
-    let (lo, hi) = conv.angle_range_degrees(i);
-    let turned = degrees[i] + turn.radians.to_degrees();
-    degrees[i] = if i == 1 {
-        turned.clamp(lo, hi)
-    } else {
-        let wrapped = (turned + 180.0).rem_euclid(360.0) - 180.0;
-        if wrapped == -180.0 { 180.0 } else { wrapped }
-    };
+    let mut wanted = turn.to_radians.to_degrees();
+    if turn.snap {
+        wanted = (wanted / RING_SNAP_DEGREES).round() * RING_SNAP_DEGREES;
+    }
+    degrees[turn.angle_index] = in_range(snapshot.convention, turn.angle_index, wanted);
     Edit::Gesture(
-        Gesture::new(("ring", i), turn.started),
+        Gesture::new(("ring", turn.angle_index), turn.started),
         Target::Euler(GivenEuler {
-            convention: conv,
+            convention: snapshot.convention,
             degrees,
         }),
     )
+}
+
+/// Angle `i` of `conv` brought into its range: the first and third wrap into (−180°, 180°], the
+/// middle one stops at the ends of its range (as its slider does).
+fn in_range(conv: rotlab_core::EulerConvention, i: usize, degrees: f64) -> f64 {
+    let (lo, hi) = conv.angle_range_degrees(i);
+    if i == 1 {
+        degrees.clamp(lo, hi)
+    } else {
+        let wrapped = (degrees + 180.0).rem_euclid(360.0) - 180.0;
+        if wrapped == -180.0 { 180.0 } else { wrapped }
+    }
 }
 
 /// The name the JS API reports for a wgpu backend.

@@ -150,3 +150,59 @@ fn a_drag_on_empty_space_orbits() {
     assert_ne!(harness.state().state_json(), yaw, "the camera orbited");
     assert!(!EulerConvention::NOTES_XYZ.is_proper());
 }
+
+#[test]
+fn dragging_the_body_turns_it_with_the_arcball_as_one_undo_entry() {
+    let mut harness = app("euler=xyz,30,20,40");
+    let before = harness.state().state.world_from_body();
+    // Start at the body's centre (the origin, which no ring covers) and drag to the right.
+    let [x, y] = harness.state().project([0.0, 0.0, 0.0]).expect("in front");
+    let start = egui::pos2(x, y);
+    harness.hover_at(start);
+    harness.run();
+    harness.drag_at(start);
+    harness.run();
+    for k in 1..=6 {
+        harness.hover_at(start + egui::vec2(10.0 * k as f32, 0.0));
+        harness.run();
+        assert!(
+            common::shows(&harness, "α"),
+            "the panel follows while the body turns"
+        );
+    }
+    harness.drop_at(start + egui::vec2(60.0, 0.0));
+    harness.run();
+    let after = harness.state().state.world_from_body();
+    let turn = after.after(&before.inverse());
+    let (axis, angle) = turn.to_axis_angle();
+    assert!(angle > 0.2, "the body turned: {angle}");
+    // A drag to the right turns about the camera's up direction (Shoemake: from × to).
+    let json = harness.state().state_json();
+    let camera: serde_json::Value =
+        serde_json::from_str::<serde_json::Value>(&json).expect("JSON")["camera"].clone();
+    let yaw = camera["yaw_degrees"].as_f64().expect("yaw").to_radians();
+    let pitch = camera["pitch_degrees"]
+        .as_f64()
+        .expect("pitch")
+        .to_radians();
+    let eye = DVec3::new(
+        pitch.cos() * yaw.cos(),
+        pitch.cos() * yaw.sin(),
+        pitch.sin(),
+    );
+    let right = DVec3::Z.cross(eye).normalize();
+    let up = eye.cross(right);
+    assert!(axis.dot(up) > 0.99, "axis {axis} vs camera up {up}");
+    // The panel shows the angles of the new rotation, and one undo brings the old one back.
+    let shown = angles(&harness);
+    let derived = after.to_euler(EulerConvention::NOTES_XYZ).angles;
+    for i in 0..3 {
+        assert!((shown[i] - derived[i].to_degrees()).abs() < 1e-9);
+    }
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().state.world_from_body().wxyz(),
+        before.wxyz()
+    );
+}

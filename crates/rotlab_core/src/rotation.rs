@@ -316,6 +316,40 @@ impl Rotation {
         Rotation(self.0.conjugate())
     }
 
+    /// Shoemake's arcball: the rotation a drag from `from` to `to` on a ball makes, the unit
+    /// quaternion `q = p₁ p₀*` of the two points as pure quaternions, i.e. `(p₀·p₁, p₀ × p₁)`.
+    /// It turns about `p₀ × p₁` by **twice** the angle between them, so a drag across the ball's
+    /// whole visible half turns a full 360°, and the result depends only on the two end points
+    /// (the same drag back undoes it). Both are normalised here.
+    ///
+    /// (K. Shoemake, "ARCBALL: A User Interface for Specifying Three-Dimensional Orientation
+    /// Using a Mouse", Graphics Interface 1992.)
+    ///
+    /// ```
+    /// use rotlab_core::{Axis, DVec3, Rotation};
+    /// // From the centre of the ball (towards the viewer, +z) a quarter of the way round to +x:
+    /// // a half turn about y.
+    /// let r = Rotation::arcball(DVec3::Z, DVec3::X)?;
+    /// assert!(r.approx_eq(&Rotation::elementary(Axis::Y, std::f64::consts::PI), 1e-15));
+    /// // 30° apart on the ball: 60° about their cross product.
+    /// let (s, c) = 30f64.to_radians().sin_cos();
+    /// let r = Rotation::arcball(DVec3::X, DVec3::new(c, s, 0.0))?;
+    /// assert!(r.approx_eq(&Rotation::elementary(Axis::Z, 60f64.to_radians()), 1e-15));
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// If either point is zero or not finite.
+    pub fn arcball(from: DVec3, to: DVec3) -> Result<Rotation, RotationError> {
+        let (Some(p), Some(q)) = (from.try_normalize(), to.try_normalize()) else {
+            return Err(RotationError::value(
+                "arcball points must be nonzero finite vectors",
+            ));
+        };
+        let v = p.cross(q);
+        Self::from_dquat(DQuat::from_xyzw(v.x, v.y, v.z, p.dot(q)))
+    }
+
     /// The geodesic angle in `[0, π]` between the two rotations: the angle of
     /// `other ∘ self⁻¹`.
     ///

@@ -18,6 +18,7 @@ mod bridge;
 mod camera;
 mod content;
 mod gpu;
+mod grab;
 mod handles;
 mod label_placement;
 mod mesh;
@@ -99,6 +100,7 @@ impl Default for OrbitCamera {
 }
 
 pub use gpu::{Msaa, is_software};
+pub use grab::{BodyTurn, RingTurn, SceneOutput, show_with_handles};
 
 /// Creates the GPU resources once (a second call does nothing) with [`Msaa::Auto`]; returns the
 /// scene's samples per pixel.
@@ -155,7 +157,7 @@ pub fn over_backdrop<R>(ui: &mut egui::Ui, add_contents: impl FnOnce(&mut egui::
 }
 
 /// Radians of orbit per point of drag.
-const ORBIT_SENSITIVITY: f32 = 0.008;
+pub(super) const ORBIT_SENSITIVITY: f32 = 0.008;
 /// Zoom factor per point of (smooth) scroll.
 const SCROLL_ZOOM: f32 = 0.0015;
 /// Size of the axis labels (points).
@@ -185,188 +187,14 @@ pub fn show(ui: &mut egui::Ui, camera: &mut OrbitCamera, desc: &SceneDesc) -> eg
     response
 }
 
-/// A gimbal ring being turned by the pointer: which angle, and the angle swept this frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RingTurn {
-    /// The Euler angle the ring turns (0, 1, 2: the convention's first, second, third).
-    pub angle_index: usize,
-    /// Radians swept this frame, right-handed about the ring's spin axis.
-    pub radians: f64,
-    /// The egui pass in which the drag began (with the angle index, it names the gesture).
-    pub started: u64,
-}
-
-/// What the user did in the scene this frame, and where its handles are.
-#[derive(Clone, Debug)]
-pub struct SceneOutput {
-    /// The scene widget's response.
-    pub response: egui::Response,
-    /// A ring being dragged.
-    pub turn: Option<RingTurn>,
-    /// For each ring, its angle index and a point (points) where a press grabs it.
-    pub handles: Vec<(usize, egui::Pos2)>,
-}
-
-/// The grab in progress in a scene widget (kept in egui's memory while the button is down).
-#[derive(Clone, Copy, Debug)]
-struct Grab {
-    position: usize,
-    angle_index: usize,
-    /// The angle ([`handles::angle_of`]) of the ring point the pointer holds.
-    held: f32,
-    /// Where the pointer was when the ring last turned (the press itself, at first: egui
-    /// reports a drag only once the pointer has moved a few points, and that move counts too).
-    last: egui::Pos2,
-    started: u64,
-}
-
-/// [`show`] with the gimbal rings as handles: hovering a ring highlights it and shows its angle;
-/// dragging it turns that angle ([`SceneOutput::turn`]; the caller makes the edit). A drag on empty
-/// space, with the secondary button, or with Shift held orbits.
-pub fn show_with_handles(
-    ui: &mut egui::Ui,
-    camera: &mut OrbitCamera,
-    desc: &SceneDesc,
-) -> SceneOutput {
-    let rect = ui.available_rect_before_wrap();
-    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-    let id = response.id.with("grab");
-    let rings = if desc.show_gimbal {
-        handles::rings(desc, camera, rect)
-    } else {
-        Vec::new()
-    };
-    let (pointer, touch, shift, secondary) = ui.input(|i| {
-        (
-            i.pointer.interact_pos(),
-            i.any_touches(),
-            i.modifiers.shift,
-            i.pointer.secondary_down(),
-        )
-    });
-    let tolerance = if touch {
-        handles::PICK_TOUCH
-    } else {
-        handles::PICK_MOUSE
-    };
-    let mut grab: Option<Grab> = ui.data(|d| d.get_temp(id));
-    if response.drag_started() {
-        grab = None;
-        let origin = ui.input(|i| i.pointer.press_origin()).or(pointer);
-        if !shift
-            && !secondary
-            && let Some(p) = origin
-            && let Some((k, grabbed)) = handles::pick(&rings, camera, p, tolerance)
-        {
-            grab = Some(Grab {
-                position: k,
-                angle_index: rings[k].angle_index,
-                held: handles::angle_of(&rings[k], grabbed),
-                last: p,
-                started: ui.ctx().cumulative_pass_nr(),
-            });
-        }
-    }
-    let mut turn = None;
-    if response.double_clicked() {
-        *camera = OrbitCamera::default();
-    } else if response.dragged() {
-        let drag = response.drag_delta();
-        match (grab.as_mut(), pointer) {
-            (Some(g), Some(now)) => {
-                let ring = &rings[g.position];
-                let radians = handles::turn(camera, rect, ring, g.held, g.last, now);
-                g.held += radians;
-                g.last = now;
-                if radians != 0.0 {
-                    turn = Some(RingTurn {
-                        angle_index: g.angle_index,
-                        radians: f64::from(radians),
-                        started: g.started,
-                    });
-                }
-            }
-            _ => camera.orbit(drag.x, drag.y, ORBIT_SENSITIVITY),
-        }
-    }
-    if !response.dragged() && !response.drag_started() {
-        grab = None;
-    }
-    ui.data_mut(|d| {
-        if let Some(g) = grab {
-            d.insert_temp(id, g);
-        } else {
-            d.remove::<Grab>(id);
-        }
-    });
-
-    paint(ui, &response, camera, desc);
-    let hovered = grab.map(|g| g.position).or_else(|| {
-        response
-            .hover_pos()
-            .filter(|_| !response.dragged())
-            .and_then(|p| handles::pick(&rings, camera, p, tolerance))
-            .map(|(k, _)| k)
-    });
-    if let Some(k) = hovered {
-        highlight(ui, rect, &rings[k], desc, pointer);
-        ui.ctx().set_cursor_icon(if grab.is_some() {
-            egui::CursorIcon::Grabbing
-        } else {
-            egui::CursorIcon::Grab
-        });
-    } else if response.hovered() {
-        ui.ctx().set_cursor_icon(if response.dragged() {
-            egui::CursorIcon::AllScroll
-        } else {
-            egui::CursorIcon::Default
-        });
-    }
-    let handles = handles::grab_points(&rings, camera, rect);
-    SceneOutput {
-        response,
-        turn,
-        handles,
-    }
-}
-
-/// Outlines the hovered or grabbed ring over the scene and names its angle beside the pointer.
-fn highlight(
-    ui: &egui::Ui,
-    rect: egui::Rect,
-    ring: &handles::RingOnScreen,
-    desc: &SceneDesc,
-    pointer: Option<egui::Pos2>,
-) {
-    let painter = ui.painter_at(rect);
-    let color = palette::color32_from_hex(palette::ANGLE_HEX[ring.angle_index]);
-    let points: Vec<egui::Pos2> = ring.screen.iter().flatten().copied().collect();
-    painter.add(egui::Shape::closed_line(
-        points,
-        egui::Stroke::new(3.0, egui::Color32::from_white_alpha(150)),
-    ));
-    if let Some(p) = pointer {
-        let text = format!(
-            "{} = {:.1}° (drag to turn)",
-            EulerConvention::ANGLE_NAMES[ring.angle_index],
-            desc.euler_angles[ring.angle_index].to_degrees()
-        );
-        let font = egui::FontId::proportional(16.0);
-        let at = p + egui::vec2(16.0, -22.0);
-        painter.text(
-            at + egui::vec2(1.0, 1.0),
-            egui::Align2::LEFT_BOTTOM,
-            &text,
-            font.clone(),
-            palette::LABEL_SHADOW,
-        );
-        painter.text(at, egui::Align2::LEFT_BOTTOM, text, font, color);
-    }
-}
-
 /// The scene's paint callback and labels, and its accessible name and cursor.
 /// (Zooms on the wheel or a pinch first.)
-fn paint(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera, desc: &SceneDesc) {
+pub(super) fn paint(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    camera: &mut OrbitCamera,
+    desc: &SceneDesc,
+) {
     let rect = response.rect;
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D scene"));
     if response.hovered() {

@@ -79,6 +79,13 @@ pub(super) fn show(
     }
 
     gimbal_meter(ui, snapshot, degrees[1], radians);
+    if panel.body_dragging && snapshot.gimbal.margin.to_degrees() < GIMBAL_GRADING_DEGREES {
+        ui.colored_label(
+            crate::palette::GIMBAL_NEAR,
+            "Turning the body by hand near the lock: the body turns smoothly, but α and γ race. \
+             The coordinates are nearly degenerate here, not the body.",
+        );
+    }
 
     if let Some(gesture) = changed {
         match Rotation::from_euler(conv, degrees.map(f64::to_radians)) {

@@ -35,9 +35,17 @@ pub struct PanelState {
     paste: paste::PasteState,
     /// One notice per view, shown while the rotation is still the one it is about.
     notices: Vec<(View, Notice)>,
+    /// The body is being turned by hand in the scene (the Euler view then says what happens to
+    /// the angles near the lock).
+    body_dragging: bool,
 }
 
 impl PanelState {
+    /// Tells the panel whether the body is being turned by hand in the scene.
+    pub fn set_body_dragging(&mut self, dragging: bool) {
+        self.body_dragging = dragging;
+    }
+
     fn notice(&self, view: View) -> Option<&Notice> {
         self.notices
             .iter()

@@ -57,6 +57,8 @@ pub struct RotlabApp {
     /// coming (eframe captures a frame later, and on WebGL2 the read-back completes only in a
     /// later frame's submit), for at most [`SCREENSHOT_WAIT_S`] after the request.
     screenshot: Option<PendingScreenshot>,
+    /// The gimbal ring (angle index) the arrow keys turn, chosen with 1, 2, 3.
+    selected_ring: Option<usize>,
     /// The scene's handles this frame: each ring's angle index and a point that grabs it.
     handles: Vec<(usize, egui::Pos2)>,
     /// The page's address bar (web), kept showing the state's fragment.
@@ -90,6 +92,7 @@ impl RotlabApp {
             dark: true,
             scene_rect: egui::Rect::NOTHING,
             screenshot: None,
+            selected_ring: None,
             handles: Vec::new(),
             address_bar: platform::AddressBar::new(),
             ctx: cc.egui_ctx.clone(),
@@ -236,7 +239,8 @@ impl RotlabApp {
                     euler_angles: snapshot.euler_degrees.map(f64::to_radians),
                     ..SceneDesc::new(self.state.world_from_body(), snapshot.convention)
                 };
-                let output = scene::show_with_handles(ui, &mut self.camera, &desc);
+                let output =
+                    scene::show_with_handles(ui, &mut self.camera, &desc, self.selected_ring);
                 self.scene_rect = output.response.rect;
                 self.handles = output.handles;
                 if let Some(turn) = output.turn {
@@ -259,7 +263,22 @@ impl RotlabApp {
             Command::Edit(edit) => edits.push(edit),
             Command::ToggleLecture => edits.push(Edit::Lecture(!self.state.lecture())),
             Command::ToggleHelp => self.show_help = !self.show_help,
-            Command::CloseHelp => self.show_help = false,
+            Command::CloseHelp => {
+                self.show_help = false;
+                self.selected_ring = None;
+            }
+            Command::SelectRing(i) => self.selected_ring = Some(i),
+            Command::TurnRing(degrees) => {
+                if let Some(i) = self.selected_ring {
+                    let mut shown = self.state.euler_degrees();
+                    let conv = self.state.convention();
+                    shown[i] = in_range(conv, i, shown[i] + degrees);
+                    edits.push(Edit::Euler(GivenEuler {
+                        convention: conv,
+                        degrees: shown,
+                    }));
+                }
+            }
             Command::ToggleTheme => self.dark = !self.dark,
             Command::ToggleFullscreen => platform::toggle_fullscreen(&self.ctx),
             Command::SavePng => {

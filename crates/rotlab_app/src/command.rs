@@ -30,6 +30,10 @@ pub enum Command {
     Previous,
     /// Play or pause the open lab.
     PlayPause,
+    /// Select the gimbal ring of angle 0, 1 or 2 for the arrow keys.
+    SelectRing(usize),
+    /// Turn the selected ring by this many degrees.
+    TurnRing(f64),
 }
 
 /// One keyboard shortcut: the key with its modifiers, how the overlay writes it, what it does.
@@ -45,6 +49,8 @@ pub struct Shortcut {
     pub what: &'static str,
     /// What it asks for.
     pub command: Command,
+    /// Only while no widget has the keyboard focus (a focused slider takes the arrow keys).
+    pub unfocused_only: bool,
 }
 
 const fn plain(key: Key, keys: &'static str, what: &'static str, command: Command) -> Shortcut {
@@ -54,18 +60,39 @@ const fn plain(key: Key, keys: &'static str, what: &'static str, command: Comman
         keys,
         what,
         command,
+        unfocused_only: false,
     }
 }
 
-/// Every keyboard shortcut, in the overlay's order. Redo comes before undo: Ctrl+Shift+Z must be
-/// matched before Ctrl+Z (egui matches Ctrl+Z while Shift is held too).
-pub const SHORTCUTS: [Shortcut; 13] = [
+/// An arrow key turning the selected ring by `degrees` (with `modifiers`).
+const fn arrow(
+    modifiers: Modifiers,
+    key: Key,
+    keys: &'static str,
+    what: &'static str,
+    degrees: f64,
+) -> Shortcut {
+    Shortcut {
+        modifiers,
+        key,
+        keys,
+        what,
+        command: Command::TurnRing(degrees),
+        unfocused_only: true,
+    }
+}
+
+/// Every keyboard shortcut, in the overlay's order. A key with Shift comes before the same key
+/// without: egui matches a pattern without Shift while Shift is held too (Ctrl+Shift+Z before
+/// Ctrl+Z, Shift+→ before →).
+pub const SHORTCUTS: [Shortcut; 24] = [
     Shortcut {
         modifiers: Modifiers::COMMAND.plus(Modifiers::SHIFT),
         key: Key::Z,
         keys: "Ctrl+Shift+Z",
         what: "redo",
         command: Command::Edit(Edit::Redo),
+        unfocused_only: false,
     },
     Shortcut {
         modifiers: Modifiers::COMMAND,
@@ -73,6 +100,7 @@ pub const SHORTCUTS: [Shortcut; 13] = [
         keys: "Ctrl+Z",
         what: "undo the last rotation edit (a whole drag or typed entry)",
         command: Command::Edit(Edit::Undo),
+        unfocused_only: false,
     },
     plain(
         Key::R,
@@ -109,8 +137,64 @@ pub const SHORTCUTS: [Shortcut; 13] = [
         keys: "?",
         what: "show this list",
         command: Command::ToggleHelp,
+        unfocused_only: false,
     },
-    plain(Key::Escape, "Esc", "close this list", Command::CloseHelp),
+    plain(
+        Key::Escape,
+        "Esc",
+        "close this list; deselect the ring",
+        Command::CloseHelp,
+    ),
+    plain(
+        Key::Num1,
+        "1",
+        "select the first angle's ring (α) for the arrow keys",
+        Command::SelectRing(0),
+    ),
+    plain(
+        Key::Num2,
+        "2",
+        "select the second angle's ring (β)",
+        Command::SelectRing(1),
+    ),
+    plain(
+        Key::Num3,
+        "3",
+        "select the third angle's ring (γ)",
+        Command::SelectRing(2),
+    ),
+    arrow(
+        Modifiers::SHIFT,
+        Key::ArrowRight,
+        "Shift+→",
+        "turn the selected ring by +15°",
+        15.0,
+    ),
+    arrow(
+        Modifiers::SHIFT,
+        Key::ArrowUp,
+        "Shift+↑",
+        "turn it by +15°",
+        15.0,
+    ),
+    arrow(
+        Modifiers::SHIFT,
+        Key::ArrowLeft,
+        "Shift+←",
+        "turn it by −15°",
+        -15.0,
+    ),
+    arrow(
+        Modifiers::SHIFT,
+        Key::ArrowDown,
+        "Shift+↓",
+        "turn it by −15°",
+        -15.0,
+    ),
+    arrow(Modifiers::NONE, Key::ArrowRight, "→", "turn it by +1°", 1.0),
+    arrow(Modifiers::NONE, Key::ArrowUp, "↑", "turn it by +1°", 1.0),
+    arrow(Modifiers::NONE, Key::ArrowLeft, "←", "turn it by −1°", -1.0),
+    arrow(Modifiers::NONE, Key::ArrowDown, "↓", "turn it by −1°", -1.0),
 ];
 
 /// Reads this frame's keyboard shortcuts, in the order of [`SHORTCUTS`] (none while a text field
@@ -120,9 +204,13 @@ pub fn pressed(ui: &egui::Ui) -> Vec<Command> {
     if ui.ctx().egui_wants_keyboard_input() {
         return Vec::new();
     }
+    let focused = ui.memory(|m| m.focused().is_some());
     ui.input_mut(|i| {
         let mut out = Vec::new();
         for shortcut in SHORTCUTS {
+            if shortcut.unfocused_only && focused {
+                continue;
+            }
             let hit = if shortcut.modifiers == Modifiers::NONE {
                 i.consume_key(Modifiers::NONE, shortcut.key)
             } else {
@@ -155,6 +243,23 @@ mod tests {
             assert!(
                 seen.insert((s.modifiers.shift, s.modifiers.command, s.key)),
                 "{} bound twice",
+                s.keys
+            );
+        }
+    }
+
+    #[test]
+    fn a_key_with_shift_is_matched_before_the_same_key_without() {
+        for (i, s) in SHORTCUTS.iter().enumerate() {
+            if s.modifiers.shift {
+                continue;
+            }
+            let shifted = SHORTCUTS
+                .iter()
+                .position(|t| t.key == s.key && t.modifiers.shift);
+            assert!(
+                shifted.is_none_or(|j| j < i),
+                "{} before its Shift form",
                 s.keys
             );
         }

@@ -206,3 +206,38 @@ fn dragging_the_body_turns_it_with_the_arcball_as_one_undo_entry() {
         before.wxyz()
     );
 }
+
+#[test]
+fn keys_select_a_ring_and_the_arrows_turn_it() {
+    let mut harness = app("euler=xyz,30,20,40");
+    // No ring selected: the arrows do nothing.
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 20.0, 40.0]);
+    harness.key_press(egui::Key::Num2);
+    harness.run();
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 21.0, 40.0]);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowDown);
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 6.0, 40.0]);
+    harness.key_press(egui::Key::Num3);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowUp);
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 6.0, 55.0]);
+    // γ wraps at 180°.
+    for _ in 0..9 {
+        harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowUp);
+    }
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 6.0, -170.0]);
+    harness.key_press(egui::Key::Escape);
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run();
+    assert_eq!(angles(&harness), [30.0, 6.0, -170.0], "Esc deselects");
+    // Every key is in the "?" overlay.
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Questionmark);
+    harness.run();
+    assert!(common::shows(&harness, "Shift+→"));
+}

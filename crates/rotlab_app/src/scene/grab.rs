@@ -91,6 +91,7 @@ pub fn show_with_handles(
     ui: &mut egui::Ui,
     camera: &mut OrbitCamera,
     desc: &SceneDesc,
+    selected: Option<usize>,
 ) -> SceneOutput {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
@@ -146,6 +147,14 @@ pub fn show_with_handles(
 
     paint(ui, &response, camera, desc);
     feedback(ui, &response, desc, &rings, camera, &ball, grab, tolerance);
+    // The ring the arrow keys turn (1, 2, 3) stays outlined, its angle named beside it.
+    if let Some(k) = selected.and_then(|i| rings.iter().position(|r| r.angle_index == i)) {
+        let at = handles::grab_points(&rings, camera, rect)
+            .into_iter()
+            .find(|(i, _)| *i == rings[k].angle_index)
+            .map(|(_, p)| p);
+        highlight(ui, rect, &rings[k], desc, at, "← → to turn");
+    }
     SceneOutput {
         response,
         turn,
@@ -306,7 +315,7 @@ fn feedback(
             .map(|(k, _)| k)
     });
     if let Some(k) = hovered {
-        highlight(ui, rect, &rings[k], desc, pointer);
+        highlight(ui, rect, &rings[k], desc, pointer, "drag to turn");
         ui.ctx().set_cursor_icon(if held_ring.is_some() {
             egui::CursorIcon::Grabbing
         } else {
@@ -331,6 +340,7 @@ fn highlight(
     ring: &handles::RingOnScreen,
     desc: &SceneDesc,
     pointer: Option<egui::Pos2>,
+    hint: &str,
 ) {
     let painter = ui.painter_at(rect);
     let color = palette::color32_from_hex(palette::ANGLE_HEX[ring.angle_index]);
@@ -341,7 +351,7 @@ fn highlight(
     ));
     if let Some(p) = pointer {
         let text = format!(
-            "{} = {:.1}° (drag to turn)",
+            "{} = {:.1}° ({hint})",
             EulerConvention::ANGLE_NAMES[ring.angle_index],
             desc.euler_angles[ring.angle_index].to_degrees()
         );

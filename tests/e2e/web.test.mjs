@@ -147,9 +147,9 @@ test('touch at 390×844: one finger orbits, two fingers pinch-zoom', async () =>
   const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
   const before = (await page.evaluate(() => window.rotlab.state())).camera;
   // The scene is the upper part of a narrow window (the panel goes under it). A finger on a ring
-  // turns the ring: this one starts on empty sky, top left, and orbits.
-  await touch('touchStart', [[35, 100]]);
-  for (let i = 1; i <= 10; i++) await touch('touchMove', [[35 + 8 * i, 100 + 2 * i]]);
+  // turns the ring: this one starts at the scene's left edge, on no ring, and orbits.
+  await touch('touchStart', [[8, 145]]);
+  for (let i = 1; i <= 10; i++) await touch('touchMove', [[8 + 8 * i, 145 + 2 * i]]);
   await touch('touchEnd', []);
   await page.waitForFunction((yaw) => window.rotlab.state().camera.yaw_degrees !== yaw, before.yaw_degrees);
   const orbited = (await page.evaluate(() => window.rotlab.state())).camera;

@@ -59,8 +59,8 @@ pub struct RotlabApp {
     screenshot: Option<PendingScreenshot>,
     /// The gimbal ring (angle index) the arrow keys turn, chosen with 1, 2, 3.
     selected_ring: Option<usize>,
-    /// The scene's handles this frame: each ring's angle index and a point that grabs it.
-    handles: Vec<(usize, egui::Pos2)>,
+    /// The scene's handles this frame: each one's id and a point that grabs it.
+    handles: Vec<(String, egui::Pos2)>,
     /// The page's address bar (web), kept showing the state's fragment.
     address_bar: platform::AddressBar,
     ctx: egui::Context,
@@ -116,15 +116,15 @@ impl RotlabApp {
     }
 
     /// `rotlab.handles()`: for every handle visible now, its id (`ring:0`, `ring:1`, `ring:2`:
-    /// the rings of the convention's first, second and third angle) and a point on it in CSS
-    /// pixels from the page's top-left where a press grabs it.
+    /// the rings of the convention's first, second and third angle; `body`) and a point on it in
+    /// CSS pixels from the page's top-left where a press grabs it.
     #[must_use]
     pub fn handles(&self) -> Vec<(String, [f32; 2])> {
         let zoom = self.ctx.zoom_factor();
         let mut out: Vec<(String, [f32; 2])> = self
             .handles
             .iter()
-            .map(|&(i, p)| (format!("ring:{i}"), [p.x * zoom, p.y * zoom]))
+            .map(|(id, p)| (id.clone(), [p.x * zoom, p.y * zoom]))
             .collect();
         out.sort_by(|a, b| a.0.cmp(&b.0));
         out

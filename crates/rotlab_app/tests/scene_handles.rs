@@ -155,8 +155,13 @@ fn a_drag_on_empty_space_orbits() {
 fn dragging_the_body_turns_it_with_the_arcball_as_one_undo_entry() {
     let mut harness = app("euler=xyz,30,20,40");
     let before = harness.state().state.world_from_body();
-    // Start at the body's centre (the origin, which no ring covers) and drag to the right.
-    let [x, y] = harness.state().project([0.0, 0.0, 0.0]).expect("in front");
+    // Start at the body's handle (a point of its ball that no ring covers) and drag right.
+    let (_, [x, y]) = harness
+        .state()
+        .handles()
+        .into_iter()
+        .find(|(id, _)| id == "body")
+        .expect("the body has a handle");
     let start = egui::pos2(x, y);
     harness.hover_at(start);
     harness.run();

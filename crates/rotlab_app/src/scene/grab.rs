@@ -46,8 +46,9 @@ pub struct SceneOutput {
     pub body: Option<BodyTurn>,
     /// The body is held (the button is down on it), whether or not it moved this frame.
     pub body_held: bool,
-    /// For each ring, its angle index and a point (points) where a press grabs it.
-    pub handles: Vec<(usize, egui::Pos2)>,
+    /// Every handle shown: its id (`ring:0`…`ring:2` by angle index, `body`) and a point
+    /// (points) where a press grabs it.
+    pub handles: Vec<(String, egui::Pos2)>,
 }
 
 /// The grab in progress in a scene widget (kept in egui's memory while the button is down).
@@ -160,8 +161,37 @@ pub fn show_with_handles(
         turn,
         body,
         body_held: matches!(grab, Some(Grab::Body(_))),
-        handles: handles::grab_points(&rings, camera, rect),
+        handles: handle_points(&rings, camera, &ball, rect),
     }
+}
+
+/// A point on every handle where a press grabs it and nothing else: each ring's
+/// [`handles::grab_points`], and the point of the body's ball farthest from every ring.
+fn handle_points(
+    rings: &[handles::RingOnScreen],
+    camera: &OrbitCamera,
+    ball: &Ball,
+    rect: egui::Rect,
+) -> Vec<(String, egui::Pos2)> {
+    let mut out: Vec<(String, egui::Pos2)> = handles::grab_points(rings, camera, rect)
+        .into_iter()
+        .map(|(i, p)| (format!("ring:{i}"), p))
+        .collect();
+    let steps = 8;
+    let body = (-steps..=steps)
+        .flat_map(|i| (-steps..=steps).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let f = 0.8 / steps as f32;
+            ball.centre + ball.radius * f * egui::vec2(i as f32, j as f32)
+        })
+        .filter(|&p| ball.contains(p) && rect.contains(p))
+        .map(|p| (p, handles::clearance(rings, p)))
+        .filter(|&(_, c)| c > handles::PICK_MOUSE)
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    if let Some((p, _)) = body {
+        out.push(("body".to_owned(), p));
+    }
+    out
 }
 
 /// What a press at the start of a drag grabs: a ring, else the body inside the ball's circle;

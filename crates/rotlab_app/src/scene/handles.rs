@@ -225,6 +225,15 @@ pub fn turn(
     outline_angle(ring, to, a).map_or(0.0, |b| wrap(b - a))
 }
 
+/// How far (points) `p` is from the nearest ring's outline (infinite without rings).
+#[must_use]
+pub fn clearance(rings: &[RingOnScreen], p: egui::Pos2) -> f32 {
+    rings
+        .iter()
+        .filter_map(|ring| distance(ring, p).map(|(d, _)| d))
+        .fold(f32::INFINITY, f32::min)
+}
+
 /// For each ring, a point on its outline where a press grabs that ring and no other (the point
 /// farthest from the other rings, inside `rect`), with the ring's angle index.
 #[must_use]

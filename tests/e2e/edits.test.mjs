@@ -99,7 +99,7 @@ test('a gimbal ring dragged with the mouse turns its angle only, as one undo ent
   const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,40' });
   await settle(page);
   const handles = await page.evaluate(() => window.rotlab.handles());
-  assert.deepEqual(handles.map((h) => h.id), ['ring:0', 'ring:1', 'ring:2']);
+  assert.deepEqual(handles.map((h) => h.id), ['body', 'ring:0', 'ring:1', 'ring:2']);
   const before = await state(page);
   // The origin projects into the middle of the scene (right of the panel).
   const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));
@@ -130,14 +130,15 @@ test('a gimbal ring dragged with the mouse turns its angle only, as one undo ent
   assert.deepEqual(errors, []);
 });
 
-test('the body dragged from its centre turns with the arcball, as one undo entry', async () => {
+test('the body dragged at its handle turns with the arcball, as one undo entry', async () => {
   const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,40' });
   await settle(page);
   const before = await state(page);
-  const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));
-  await page.mouse.move(cx, cy);
+  const body = (await page.evaluate(() => window.rotlab.handles())).find((h) => h.id === 'body');
+  assert.ok(body, 'the body has a handle');
+  await page.mouse.move(body.x, body.y);
   await page.mouse.down();
-  for (let k = 1; k <= 8; k++) await page.mouse.move(cx + 8 * k, cy - 3 * k);
+  for (let k = 1; k <= 8; k++) await page.mouse.move(body.x + 8 * k, body.y - 3 * k);
   await screenshot(page, 'edits-arcball-dragging');
   await page.mouse.up();
   await settle(page);

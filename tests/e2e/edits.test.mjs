@@ -99,7 +99,7 @@ test('a gimbal ring dragged with the mouse turns its angle only, as one undo ent
   const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,40' });
   await settle(page);
   const handles = await page.evaluate(() => window.rotlab.handles());
-  assert.deepEqual(handles.map((h) => h.id), ['body', 'ring:0', 'ring:1', 'ring:2']);
+  assert.deepEqual(handles.map((h) => h.id), ['angle', 'axis', 'body', 'ring:0', 'ring:1', 'ring:2']);
   const before = await state(page);
   // The origin projects into the middle of the scene (right of the panel).
   const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));

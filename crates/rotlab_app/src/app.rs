@@ -248,7 +248,7 @@ impl RotlabApp {
                 }
                 if let Some(body) = output.body {
                     edits.push(Edit::Gesture(
-                        Gesture::new("body", body.started),
+                        Gesture::new(body.handle, body.started),
                         Target::Rotation(body.rotation),
                     ));
                 }

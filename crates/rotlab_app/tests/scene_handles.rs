@@ -246,3 +246,52 @@ fn keys_select_a_ring_and_the_arrows_turn_it() {
     harness.run();
     assert!(common::shows(&harness, "Shift+→"));
 }
+
+/// Drags the handle `id` by `by` points in `steps` frames.
+fn drag_handle(harness: &mut Harness<'_, RotlabApp>, id: &str, by: egui::Vec2, steps: usize) {
+    let (_, [x, y]) = harness
+        .state()
+        .handles()
+        .into_iter()
+        .find(|(h, _)| h == id)
+        .unwrap_or_else(|| panic!("no {id} handle"));
+    let start = egui::pos2(x, y);
+    harness.hover_at(start);
+    harness.run();
+    harness.drag_at(start);
+    harness.run();
+    for k in 1..=steps {
+        harness.hover_at(start + by * (k as f32 / steps as f32));
+        harness.run();
+    }
+    harness.drop_at(start + by);
+    harness.run();
+}
+
+#[test]
+fn the_axis_tip_turns_the_axis_and_the_arc_end_the_angle() {
+    let mut harness = app("axis=1,1,1&angle=70");
+    let before = harness.state().state.world_from_body();
+    let (u0, theta0) = before.to_axis_angle();
+    drag_handle(&mut harness, "axis", egui::vec2(-40.0, 30.0), 6);
+    let (u1, theta1) = harness.state().state.world_from_body().to_axis_angle();
+    assert!(
+        (theta1 - theta0).abs() < 1e-9,
+        "θ kept: {theta0} -> {theta1}"
+    );
+    assert!(u1.angle_between(u0) > 0.1, "the axis moved: {u0} -> {u1}");
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run();
+    assert_eq!(
+        harness.state().state.world_from_body().wxyz(),
+        before.wxyz()
+    );
+
+    drag_handle(&mut harness, "angle", egui::vec2(25.0, 25.0), 6);
+    let (u2, theta2) = harness.state().state.world_from_body().to_axis_angle();
+    assert!(u2.angle_between(u0) < 1e-9, "u kept: {u0} -> {u2}");
+    assert!(
+        (theta2 - theta0).abs() > 0.05,
+        "θ moved: {theta0} -> {theta2}"
+    );
+}

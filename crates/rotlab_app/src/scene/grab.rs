@@ -1,9 +1,11 @@
 //! Grabbing the scene's handles: a gimbal ring turns its own angle, the body turns with
-//! Shoemake's arcball; a drag elsewhere orbits the camera. The geometry of the rings on screen is
-//! in `handles`; the rotation of an arcball drag comes from the core.
+//! Shoemake's arcball, the tip of u turns the axis and the end of the angle arc the angle; a drag
+//! elsewhere orbits the camera. The geometry of the rings on screen is in `handles`; the
+//! rotations are made by the core.
 
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
+use super::content::{AxisArc, axis_arc};
 use super::{ORBIT_SENSITIVITY, OrbitCamera, SceneDesc, handles, paint};
 use crate::palette;
 
@@ -25,11 +27,13 @@ pub struct RingTurn {
     pub started: u64,
 }
 
-/// The body being turned with the arcball: the rotation the drag asks for.
+/// A handle that sets the whole rotation being dragged: the rotation the drag asks for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BodyTurn {
-    /// The new `world_from_body`: the arcball rotation of the drag so far after the rotation
-    /// the body had when the drag began.
+    /// Which handle: `body` (the arcball), `axis` (the tip of u: a new axis, θ kept) or `angle`
+    /// (the end of the angle arc: a new θ, u kept).
+    pub handle: &'static str,
+    /// The new `world_from_body`.
     pub rotation: Rotation,
     /// The egui pass in which the drag began (it names the gesture).
     pub started: u64,
@@ -56,6 +60,20 @@ pub struct SceneOutput {
 enum Grab {
     Ring(RingGrab),
     Body(BodyGrab),
+    Axis(AxisGrab),
+}
+
+/// The tip of the axis u (`angle` false: u follows the pointer over its sphere, θ kept) or the
+/// end of the angle arc (`angle` true: θ follows the pointer around u, u kept).
+#[derive(Clone, Copy, Debug)]
+struct AxisGrab {
+    angle: bool,
+    /// The overlay when the drag began.
+    arc: AxisArc,
+    /// The angle swept about u so far, and where the pointer was (angle arc only).
+    swept: f64,
+    last: egui::Pos2,
+    started: u64,
 }
 
 /// The body held by the arcball.
@@ -111,7 +129,7 @@ pub fn show_with_handles(
     let ball = Ball::of(camera, rect);
     let mut grab: Option<Grab> = ui.data(|d| d.get_temp(id));
     if response.drag_started() {
-        grab = start_grab(ui, desc, &rings, camera, &ball, tolerance);
+        grab = start_grab(ui, rect, desc, &rings, camera, &ball, tolerance);
     }
     let (mut turn, mut body) = (None, None);
     if response.double_clicked() {
@@ -124,11 +142,15 @@ pub fn show_with_handles(
                 body = Rotation::arcball(g.from, ball.point(now))
                     .ok()
                     .map(|r| BodyTurn {
+                        handle: "body",
                         rotation: r * g.start,
                         started: g.started,
                     });
             }
-            (Some(Grab::Body(_)), _) => {}
+            (Some(Grab::Axis(g)), Some(now)) if response.drag_delta() != egui::Vec2::ZERO => {
+                body = drag_axis(camera, rect, g, now);
+            }
+            (Some(Grab::Body(_) | Grab::Axis(_)), _) => {}
             _ => {
                 let drag = response.drag_delta();
                 camera.orbit(drag.x, drag.y, ORBIT_SENSITIVITY);
@@ -161,7 +183,10 @@ pub fn show_with_handles(
         turn,
         body,
         body_held: matches!(grab, Some(Grab::Body(_))),
-        handles: handle_points(&rings, camera, &ball, rect),
+        handles: handle_points(&rings, camera, &ball, rect)
+            .into_iter()
+            .chain(axis_points(desc, camera, rect))
+            .collect(),
     }
 }
 
@@ -194,10 +219,27 @@ fn handle_points(
     out
 }
 
+/// The axis tip and the angle arc's end as handles (`axis`, `angle`), where they are on screen.
+fn axis_points(
+    desc: &SceneDesc,
+    camera: &OrbitCamera,
+    rect: egui::Rect,
+) -> Vec<(String, egui::Pos2)> {
+    let Some(arc) = axis_arc(&desc.world_from_body).filter(|_| desc.show_axis_angle) else {
+        return Vec::new();
+    };
+    [("axis", arc.tip), ("angle", arc.end)]
+        .into_iter()
+        .filter_map(|(id, w)| on_screen(camera, rect, w).map(|p| (id.to_owned(), p)))
+        .filter(|(_, p)| rect.contains(*p))
+        .collect()
+}
+
 /// What a press at the start of a drag grabs: a ring, else the body inside the ball's circle;
 /// nothing (the drag orbits) with Shift, the secondary button, two fingers, or on empty space.
 fn start_grab(
     ui: &egui::Ui,
+    rect: egui::Rect,
     desc: &SceneDesc,
     rings: &[handles::RingOnScreen],
     camera: &OrbitCamera,
@@ -214,6 +256,15 @@ fn start_grab(
     });
     let p = origin.filter(|_| !shift && !secondary && !pinch)?;
     let started = ui.ctx().cumulative_pass_nr();
+    if let Some((angle, arc)) = axis_pick(desc, camera, rect, p, tolerance) {
+        return Some(Grab::Axis(AxisGrab {
+            angle,
+            arc,
+            swept: 0.0,
+            last: p,
+            started,
+        }));
+    }
     if let Some((k, grabbed)) = handles::pick(rings, camera, p, tolerance) {
         return Some(Grab::Ring(RingGrab {
             position: k,
@@ -231,6 +282,83 @@ fn start_grab(
             from: ball.point(p),
             started,
         })
+    })
+}
+
+/// The screen point (points) of a world point.
+fn on_screen(camera: &OrbitCamera, rect: egui::Rect, world: DVec3) -> Option<egui::Pos2> {
+    camera
+        .matrices(rect.aspect_ratio())
+        .project(world.as_vec3())
+        .map(|uv| rect.min + egui::vec2(uv.x * rect.width(), uv.y * rect.height()))
+}
+
+/// The axis tip (`false`) or the angle arc's end (`true`) under `p`, with the overlay.
+fn axis_pick(
+    desc: &SceneDesc,
+    camera: &OrbitCamera,
+    rect: egui::Rect,
+    p: egui::Pos2,
+    tolerance: f32,
+) -> Option<(bool, AxisArc)> {
+    let arc = axis_arc(&desc.world_from_body).filter(|_| desc.show_axis_angle)?;
+    [(false, arc.tip), (true, arc.end)]
+        .into_iter()
+        .filter_map(|(angle, w)| on_screen(camera, rect, w).map(|s| (angle, s.distance(p))))
+        .filter(|&(_, d)| d <= tolerance + 4.0)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(angle, _)| (angle, arc))
+}
+
+/// One frame of an axis or angle drag: the rotation it asks for.
+fn drag_axis(
+    camera: &OrbitCamera,
+    rect: egui::Rect,
+    g: &mut AxisGrab,
+    now: egui::Pos2,
+) -> Option<BodyTurn> {
+    let m = camera.matrices(rect.aspect_ratio());
+    let to_uv = |p: egui::Pos2| {
+        glam::Vec2::new(
+            (p.x - rect.min.x) / rect.width(),
+            (p.y - rect.min.y) / rect.height(),
+        )
+    };
+    let (origin, dir) = m.ray(to_uv(now));
+    let (origin, dir) = (origin.as_dvec3(), dir.as_dvec3());
+    let (handle, rotation) = if g.angle {
+        // θ: the pointer's angle about u on the plane of the arc, from where it was.
+        let axis = g.arc.axis;
+        let on_plane = |o: DVec3, d: DVec3| {
+            let facing = axis.dot(d);
+            (facing.abs() > 0.15).then(|| o + (axis.dot(g.arc.centre - o) / facing) * d)
+        };
+        let (lo, ld) = m.ray(to_uv(g.last));
+        let a = on_plane(lo.as_dvec3(), ld.as_dvec3())? - g.arc.centre;
+        let b = on_plane(origin, dir)? - g.arc.centre;
+        g.swept += axis.dot(a.cross(b)).atan2(a.dot(b));
+        g.last = now;
+        (
+            "angle",
+            Rotation::from_axis_angle(axis, g.arc.angle + g.swept).ok()?,
+        )
+    } else {
+        // u: where the pointer ray meets the sphere of the tip (or comes nearest to it).
+        let radius = g.arc.tip.length();
+        let along = -origin.dot(dir);
+        let nearest = origin + along * dir;
+        let inside = radius * radius - nearest.length_squared();
+        let hit = if inside > 0.0 {
+            nearest - inside.sqrt() * dir
+        } else {
+            nearest
+        };
+        ("axis", Rotation::from_axis_angle(hit, g.arc.angle).ok()?)
+    };
+    Some(BodyTurn {
+        handle,
+        rotation,
+        started: g.started,
     })
 }
 
@@ -330,6 +458,10 @@ fn feedback(
             ball.radius,
             egui::Stroke::new(2.0, egui::Color32::from_white_alpha(120)),
         );
+        ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
+        return;
+    }
+    if let Some(Grab::Axis(_)) = grab {
         ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
         return;
     }

@@ -26,6 +26,7 @@ use super::obj::{self, Model};
 use crate::palette::{AXIS_HEX, GRID_MAJOR_HEX, GRID_MINOR_HEX, WORLD_AXIS_HEX, rgba};
 use gimbal::push_gimbal;
 pub(super) use gimbal::{RING_RADII, plane_of, spin_axis_world};
+pub(super) use overlays::{AxisArc, axis_arc};
 use overlays::{push_axis_angle, push_probe};
 pub use parts::{Label, Pass, SceneGeometry};
 use parts::{PartKind, f32v, mat3};

@@ -32,27 +32,24 @@ fn arc_samples(angle: f64) -> usize {
     ((angle.abs() * 24.0).ceil() as usize).max(4)
 }
 
-/// The rotation axis u through the origin and, around it, an arc of the rotation angle swept by a
-/// body-fixed reference point (from where it starts, unrotated, to where the body takes it).
-pub(super) fn push_axis_angle(
-    mesh: &mut Mesh,
-    translucent: &mut Mesh,
-    labels: &mut Vec<Label>,
-    desc: &SceneDesc,
-) {
-    let (axis, angle) = desc.world_from_body.to_axis_angle();
-    if angle < 1e-4 {
-        return;
-    }
-    let color = rgba(ROTATION_AXIS_HEX, 1.0);
-    let tip = ROTATION_AXIS_HALF * axis;
-    mesh.arrow(f32v(-tip), f32v(tip), 0.02, color);
-    labels.push(Label {
-        world: f32v(tip * 1.08),
-        text: "u".to_owned(),
-        color: ROTATION_AXIS_HEX,
-    });
+/// Where the axis-and-angle overlay of a rotation is (world coordinates): the tip of u, the arc's
+/// centre on u, and its start (unrotated) and end (where the body takes it).
+#[derive(Clone, Copy, Debug)]
+pub(in crate::scene) struct AxisArc {
+    pub(in crate::scene) axis: DVec3,
+    pub(in crate::scene) angle: f64,
+    pub(in crate::scene) tip: DVec3,
+    pub(in crate::scene) centre: DVec3,
+    pub(in crate::scene) start: DVec3,
+    pub(in crate::scene) end: DVec3,
+}
 
+/// The overlay's geometry for `r`, `None` for (nearly) the identity, where there is no axis.
+pub(in crate::scene) fn axis_arc(r: &Rotation) -> Option<AxisArc> {
+    let (axis, angle) = r.to_axis_angle();
+    if angle < 1e-4 {
+        return None;
+    }
     // Reference direction: body x made perpendicular to u (body y if x is along u).
     let reference = [DVec3::X, DVec3::Y]
         .into_iter()
@@ -62,6 +59,44 @@ pub(super) fn push_axis_angle(
         .normalize();
     let centre = ARC_HEIGHT * axis;
     let start = centre + ARC_RADIUS * reference;
+    let end = Rotation::from_axis_angle(axis, angle).map_or(start, |q| q.apply(start));
+    Some(AxisArc {
+        axis,
+        angle,
+        tip: ROTATION_AXIS_HALF * axis,
+        centre,
+        start,
+        end,
+    })
+}
+
+/// The rotation axis u through the origin and, around it, an arc of the rotation angle swept by a
+/// body-fixed reference point (from where it starts, unrotated, to where the body takes it).
+pub(super) fn push_axis_angle(
+    mesh: &mut Mesh,
+    translucent: &mut Mesh,
+    labels: &mut Vec<Label>,
+    desc: &SceneDesc,
+) {
+    let Some(AxisArc {
+        axis,
+        angle,
+        tip,
+        centre,
+        start,
+        ..
+    }) = axis_arc(&desc.world_from_body)
+    else {
+        return;
+    };
+    let color = rgba(ROTATION_AXIS_HEX, 1.0);
+    mesh.arrow(f32v(-tip), f32v(tip), 0.02, color);
+    labels.push(Label {
+        world: f32v(tip * 1.08),
+        text: "u".to_owned(),
+        color: ROTATION_AXIS_HEX,
+    });
+
     let path = rotation_path(axis, angle, start, arc_samples(angle));
     let points: Vec<Vec3> = path.iter().copied().map(f32v).collect();
     let (Some(&first), Some(&last)) = (points.first(), points.last()) else {

@@ -225,6 +225,47 @@ impl EulerConvention {
         self.range_in(i, 180.0)
     }
 
+    /// How ill-conditioned the first and third angles are at middle angle
+    /// `beta` (radians): the most that α or γ changes, per radian of body
+    /// rotation, to first order. It is `1/|cos β|` (Tait-Bryan) or
+    /// `1/|sin β|` (proper Euler): infinite at the lock, 1 farthest from it.
+    ///
+    /// Why: the body's angular velocity is `ω = α̇·e₁ + β̇·e₂ + γ̇·e₃`, with
+    /// `eᵢ` the rings' spin axes in the world. `e₂` is perpendicular to `e₁`
+    /// and `e₃`, and `e₁·e₃` is `±sin β` (Tait-Bryan) or `±cos β` (proper), so
+    /// the determinant `e₁·(e₂×e₃)` is `±cos β` or `±sin β`. Solving,
+    /// `α̇ = ω·(e₂×e₃)/det` and `γ̇ = ω·(e₁×e₂)/det` with unit vectors
+    /// `e₂×e₃`, `e₁×e₂`: a body rotation δ changes α and γ by up to
+    /// `δ/|det|`, the bound reached for α about `e₂×e₃` (near the lock, the
+    /// direction no ring can turn about). Near the lock the angles are still
+    /// unique, only imprecise (the notes: "numerical procedures to
+    /// determine α and γ are imprecise"); at it the coordinates, not the
+    /// body, lose a degree of freedom.
+    ///
+    /// ```
+    /// use rotlab_core::EulerConvention;
+    /// let xyz = EulerConvention::NOTES_XYZ;
+    /// // Half a degree from the lock at β = 90°, 0.01° of body rotation can
+    /// // move α or γ by 0.01°/cos 89.5° ≈ 1.15°:
+    /// let s = xyz.angle_sensitivity(89.5f64.to_radians());
+    /// assert!((0.01 * s - 1.146).abs() < 1e-3);
+    /// assert_eq!(xyz.angle_sensitivity(0.0), 1.0);
+    /// // Proper Euler angles lock at β = 0 and π:
+    /// let zxz = EulerConvention::parse("zxz")?;
+    /// assert!((zxz.angle_sensitivity(1f64.to_radians()) - 57.30).abs() < 1e-2);
+    /// assert_eq!(zxz.angle_sensitivity(std::f64::consts::FRAC_PI_2), 1.0);
+    /// # Ok::<(), rotlab_core::RotationError>(())
+    /// ```
+    #[must_use]
+    pub fn angle_sensitivity(&self, beta: f64) -> f64 {
+        let det = if self.is_proper() {
+            beta.sin()
+        } else {
+            beta.cos()
+        };
+        1.0 / det.abs()
+    }
+
     /// The range of angle `i` with a half turn measuring `half_turn`.
     fn range_in(self, i: usize, half_turn: f64) -> (f64, f64) {
         assert!(i < 3, "angle index {i}: a convention has angles 0, 1 and 2");

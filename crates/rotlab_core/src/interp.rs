@@ -16,11 +16,38 @@ pub enum Arc {
     Long,
 }
 
+impl Arc {
+    /// The arc from `a` to `b` when both quaternions are taken with the sign
+    /// they are stored with: [`Arc::Short`] when `q_a·q_b ≥ 0`, else
+    /// [`Arc::Long`]. So the short arc goes to `q_b` when `q_a·q_b ≥ 0` and
+    /// to `−q_b` when it is negative.
+    ///
+    /// ```
+    /// use rotlab_core::interp::Arc;
+    /// use rotlab_core::{Axis, Rotation};
+    /// let a = Rotation::IDENTITY;
+    /// let b = Rotation::elementary(Axis::Z, 0.5); // w = cos 0.25 > 0
+    /// assert_eq!(Arc::of_stored_signs(&a, &b), Arc::Short);
+    /// assert_eq!(Arc::of_stored_signs(&a, &b.negated()), Arc::Long);
+    /// ```
+    #[must_use]
+    pub fn of_stored_signs(a: &Rotation, b: &Rotation) -> Arc {
+        if a.quat().dot(b.quat()) >= 0.0 {
+            Arc::Short
+        } else {
+            Arc::Long
+        }
+    }
+}
+
 /// `b`'s quaternion with the sign that puts it on the requested arc from `a`.
 fn signed_for(a: &Rotation, b: &Rotation, arc: Arc) -> DQuat {
-    let (p, q) = (a.quat(), b.quat());
-    let short = p.dot(q) >= 0.0;
-    if short == (arc == Arc::Short) { q } else { -q }
+    let q = b.quat();
+    if Arc::of_stored_signs(a, b) == arc {
+        q
+    } else {
+        -q
+    }
 }
 
 /// Spherical linear interpolation along the shorter arc: `a` at `t = 0`, `b`
@@ -166,12 +193,7 @@ impl Spline {
 /// Slerp between the stored quaternions as they are (no sign flip): squad
 /// needs its control points on their own side.
 fn slerp_raw(a: &Rotation, b: &Rotation, t: f64) -> Rotation {
-    let arc = if a.quat().dot(b.quat()) >= 0.0 {
-        Arc::Short
-    } else {
-        Arc::Long
-    };
-    slerp_with(a, b, t, arc)
+    slerp_with(a, b, t, Arc::of_stored_signs(a, b))
 }
 
 /// The chordal L2 mean: the rotation whose quaternion maximises

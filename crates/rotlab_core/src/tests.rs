@@ -282,8 +282,11 @@ fn notes_elementary_matrices() {
     }
 }
 
+/// The notes (§3): the second example matrix, "I constructed them using some convenient Euler
+/// angles". In rotlab's conventions it is Rx(π/6)·Rz(π/3): intrinsic XYZ (30°, 0°, 60°), the
+/// same as extrinsic zyx (60°, 0°, 30°); in the notes' own x-y-z it is (16.10°, −25.66°, 56.31°).
 #[test]
-fn notes_example_matrix_is_x_pi6_after_z_pi3() {
+fn notes_example_matrix_is_intrinsic_xyz_30_0_60() {
     let r3 = 3f64.sqrt();
     let m = rows([
         [0.5, -r3 / 2.0, 0.0],
@@ -291,13 +294,30 @@ fn notes_example_matrix_is_x_pi6_after_z_pi3() {
         [r3 / 4.0, 0.25, r3 / 2.0],
     ]);
     let r = Rotation::from_matrix(m).unwrap();
-    let zyx = EulerConvention::parse("zyx").unwrap();
-    let want = Rotation::from_euler(zyx, [FRAC_PI_3, 0.0, FRAC_PI_6]).unwrap();
+    let x_then_z =
+        Rotation::elementary(Axis::X, FRAC_PI_6) * Rotation::elementary(Axis::Z, FRAC_PI_3);
+    assert!(r.approx_eq(&x_then_z, 4.0 * EPS));
+    let xyz_intrinsic = EulerConvention::parse("XYZ").unwrap();
+    let want = Rotation::from_euler(xyz_intrinsic, [FRAC_PI_6, 0.0, FRAC_PI_3]).unwrap();
     assert!(r.approx_eq(&want, 4.0 * EPS));
+    let e = r.to_euler(xyz_intrinsic).angles;
+    assert!(
+        (e[0] - FRAC_PI_6).abs() < 1e-15 && e[1].abs() < 1e-15 && (e[2] - FRAC_PI_3).abs() < 1e-15,
+        "{e:?}"
+    );
+    let zyx = EulerConvention::parse("zyx").unwrap();
     let e = r.to_euler(zyx).angles;
     assert!(
         (e[0] - FRAC_PI_3).abs() < 1e-15 && e[1].abs() < 1e-15 && (e[2] - FRAC_PI_6).abs() < 1e-15
     );
+    // Not convenient in the notes' x-y-z: the tour quotes these to two decimals.
+    let e = r
+        .to_euler(EulerConvention::NOTES_XYZ)
+        .angles
+        .map(f64::to_degrees);
+    for (got, want) in e.into_iter().zip([16.10, -25.66, 56.31]) {
+        assert!((got - want).abs() < 0.005, "{e:?}");
+    }
 }
 
 #[test]
@@ -323,8 +343,10 @@ fn notes_gimbal_locked_matrix_depends_only_on_gamma_plus_minus_alpha() {
     }
 }
 
+/// Not a notes example (their quaternion example is u = x, α = π/4, in `Rotation::polar`'s doc
+/// test): 30° about x has the half-angle 15°.
 #[test]
-fn notes_thirty_degrees_about_x() {
+fn thirty_degrees_about_x_has_half_angle_fifteen() {
     let r =
         Rotation::from_euler(EulerConvention::NOTES_XYZ, [30f64.to_radians(), 0.0, 0.0]).unwrap();
     let h = 15f64.to_radians();
@@ -607,6 +629,55 @@ fn surviving_combination_is_the_one_that_is_determined() {
             .describe(xyz)
             .starts_with("only α + γ is determined")
     );
+}
+
+/// The notes (§5): "when cos β is nonzero but close to zero, numerical procedures to determine α
+/// and γ are imprecise". By finite differences of `to_euler`: a small body rotation δ moves α and
+/// γ by at most δ·`angle_sensitivity(β)`, and by that much about the direction no ring turns
+/// about (outer spin axis × middle spin axis), while short of the lock the angles stay unique.
+#[test]
+fn notes_near_lock_angles_are_imprecise_by_the_angle_sensitivity() {
+    let delta = 1e-9;
+    let mut rng = SplitMix64::new(23);
+    for conv in EulerConvention::ALL {
+        for lock in locks(conv) {
+            for margin_degrees in [0.1, 0.5, 1.0, 10.0] {
+                let beta = toward_inside(lock, f64::to_radians(margin_degrees));
+                let angles = [0.3, beta, -0.4];
+                let r = Rotation::from_euler(conv, angles).unwrap();
+                let e = r.to_euler(conv).angles;
+                // Unique: the angles come back, not another triple.
+                for (got, want) in e.iter().zip(angles) {
+                    assert!((got - want).abs() < 1e-10, "{conv} β = {beta}: {e:?}");
+                }
+                let s = conv.angle_sensitivity(beta);
+                // The first-order change of α and γ per radian of world-frame turn about `dir`.
+                let rate = |dir: DVec3| {
+                    let turn = Rotation::from_axis_angle(dir, delta).unwrap();
+                    let moved = (turn * r).to_euler(conv).angles;
+                    [
+                        (moved[0] - e[0]).abs() / delta,
+                        (moved[2] - e[2]).abs() / delta,
+                    ]
+                };
+                let chain = conv.gimbal_chain(angles);
+                let outer = chain[0].axis.unit();
+                let middle = chain[0].frame.apply(chain[1].axis.unit());
+                let worst = rate(outer.cross(middle).normalize());
+                let most = worst[0].max(worst[1]);
+                assert!(
+                    (most / s - 1.0).abs() < 1e-4,
+                    "{conv} β = {beta}: {worst:?} vs {s}"
+                );
+                for _ in 0..20 {
+                    let dir = random_rotation(&mut rng).apply(DVec3::X);
+                    for got in rate(dir) {
+                        assert!(got <= s * (1.0 + 1e-4), "{conv} β = {beta}: {got} > {s}");
+                    }
+                }
+            }
+        }
+    }
 }
 
 #[test]

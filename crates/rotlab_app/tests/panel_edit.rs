@@ -207,7 +207,7 @@ fn panel_proper_euler_has_its_own_range() {
     let mut harness = app_with(Some("euler=zxz,10,0.5,20"));
     assert!(shows(&harness, "Proper Euler angles"));
     assert!(
-        shows(&harness, "Gimbal lock"),
+        shows(&harness, "Near gimbal lock"),
         "β = 0.5° is within 1° of the lock at 0°"
     );
     harness
@@ -278,9 +278,58 @@ fn panel_gimbal_meter_is_graded() {
     assert!(shows(&harness, "gimbal lock 10.00° away"));
     assert!(shows(&harness, "Approaching gimbal lock"));
     assert!(!shows(&harness, "Gimbal lock: β ="));
+    // 0.01°/|cos 80°| = 0.0576°.
+    assert!(shows(
+        &harness,
+        "can move α and γ by up to 0.058° each (0.01°/|cos β|)"
+    ));
     let harness = app_with(Some("euler=xyz,0,30,0"));
     assert!(shows(&harness, "gimbal lock 60.00° away"));
     assert!(!shows(&harness, "Approaching gimbal lock"));
+}
+
+/// The notes (§5): "when cos β is nonzero but close to zero, numerical procedures to determine α
+/// and γ are imprecise"; only at β = ±π/2 does "only γ ± α matter". Within 1° of the lock, but
+/// not at it, the panel says the angles are unique but ill-conditioned, with the number.
+#[test]
+fn panel_near_lock_says_ill_conditioned_not_locked() {
+    let harness = app_with(Some("euler=xyz,20,89.5,10"));
+    assert!(shows(
+        &harness,
+        "Near gimbal lock: β = 89.500°, 0.500° from the lock at β = 90°"
+    ));
+    assert!(shows(
+        &harness,
+        "α and γ are still unique, but ill-conditioned"
+    ));
+    // 0.01°/|cos 89.5°| = 1.1459°.
+    assert!(shows(
+        &harness,
+        "can move α and γ by up to 1.146° each (0.01°/|cos β|)"
+    ));
+    assert!(!shows(&harness, "Gimbal lock: β ="));
+    assert!(!shows(&harness, "only γ − α is determined"));
+    assert!(!shows(&harness, "body has lost"));
+    assert!(harness.state().state_json().contains("\"locked\":true"));
+    // Proper Euler angles: the number is 0.01°/|sin β|.
+    let harness = app_with(Some("euler=zxz,0,179.5,0"));
+    assert!(shows(
+        &harness,
+        "can move α and γ by up to 1.146° each (0.01°/|sin β|)"
+    ));
+    assert!(!shows(&harness, "only α + γ is determined"));
+    assert!(!shows(&harness, "only γ − α is determined"));
+    // At the core's exact lock (a quarter turn about y) the panel says what is determined.
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let harness = app_with(Some(&format!("q={s},0,{s},0")));
+    assert!(shows(
+        &harness,
+        "Gimbal lock: β = 90°, the lock itself: only γ − α is determined"
+    ));
+    assert!(shows(
+        &harness,
+        "the angles lose a degree of freedom, not the body"
+    ));
 }
 
 #[test]
@@ -340,6 +389,36 @@ fn panel_polar_form_shows_half_angle() {
     let harness = app_with(Some("axis=0,0,1&angle=90"));
     assert!(shows(&harness, "α = 45.0000° (half-angle)"));
     assert!(shows(&harness, "2α = 90.0000° (rotation angle)"));
+}
+
+/// The notes (§7): "−(cos α + u sin α) = cos(α + π) + u sin(α + π)", and "negating both α and u
+/// leaves the quaternion unchanged", so −q is also cos(π − α) + (−u) sin(π − α).
+#[test]
+fn panel_minus_q_is_read_both_ways() {
+    let mut harness = app_with(Some("axis=0,0,1&angle=90"));
+    harness.get_by_label("−q").click_accesskit();
+    harness.run();
+    assert!(shows(&harness, "half-angle α + π = 225.0000° about u"));
+    assert!(shows(&harness, "180° − α = 135.0000° about −u"));
+    // The polar form of the stored −q is the second reading.
+    assert!(shows(&harness, "α = 135.0000° (half-angle)"));
+    assert!(shows(
+        &harness,
+        "−q is half-angle α + π about u (the notes' form) or 180° − α about −u"
+    ));
+}
+
+/// The notes (§7): "If |b| = 0, then α = 0 and it doesn't matter what u is". That holds for
+/// q = 1; for q = −1 the polar form has α = π, and the panel says why.
+#[test]
+fn panel_polar_form_of_minus_one_explains_pi() {
+    let harness = app_with(Some("q=-1,0,0,0"));
+    assert_eq!(wxyz(&harness), [-1.0, 0.0, 0.0, 0.0]);
+    assert!(shows(&harness, "α = 180.0000° (half-angle)"));
+    assert!(shows(&harness, "q = −1: |b| = 0, yet α = 180°, not 0"));
+    let harness = app_with(Some("q=1,0,0,0"));
+    assert!(shows(&harness, "α = 0.0000° (half-angle)"));
+    assert!(!shows(&harness, "yet α = 180°"));
 }
 
 #[test]

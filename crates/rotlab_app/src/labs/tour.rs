@@ -107,8 +107,9 @@ const STEPS: [Step; 13] = [
     Step {
         title: "Gimbal lock",
         text: "At β = 90° the entry m31 = −sin β is −1: the outer and inner gimbal rings line \
-               up and the rotation depends only on γ − α. One degree of freedom is lost, like \
-               longitude at the poles. Drag α in the panel: the body turns as changing γ the \
+               up and the rotation depends only on γ − α. The angles lose a degree of \
+               freedom, not the body, like longitude at the poles; just short of 90° they are \
+               unique but imprecise. Drag α in the panel: the body turns as changing γ the \
                other way would.",
         formula: "β = 90°: R depends on γ − α only",
         convention: "xyz",

@@ -5,7 +5,7 @@ use egui::RichText;
 use rotlab_core::{EulerConvention, Rotation};
 
 use super::{PanelState, angle_text, caption, edit_to, fixed, gesture};
-use crate::state::{Edit, Edits, GIMBAL_WARNING, GivenEuler, Snapshot, Target};
+use crate::state::{Edit, Edits, GivenEuler, Snapshot, Target};
 
 /// Below this distance (degrees) from a lock the meter turns amber and explains what is coming.
 const GIMBAL_GRADING_DEGREES: f64 = 15.0;
@@ -161,13 +161,14 @@ fn convention_picker(ui: &mut egui::Ui, conv: EulerConvention) -> Option<Edit> {
     edit
 }
 
-/// The distance to gimbal lock as a graded bar, and in words what is lost near it.
+/// The distance to gimbal lock as a graded bar; in words, how ill-conditioned α and γ are near
+/// the lock, and at the lock itself which combination of them is still determined.
 fn gimbal_meter(ui: &mut egui::Ui, snapshot: &Snapshot, beta_degrees: f64, radians: bool) {
     let conv = snapshot.convention;
     let margin = snapshot.gimbal.margin.to_degrees();
-    let locked = snapshot.near_gimbal_lock();
+    let warned = snapshot.near_gimbal_lock();
     let near = margin < GIMBAL_GRADING_DEGREES;
-    let fill = if locked {
+    let fill = if warned {
         ui.visuals().error_fg_color
     } else if near {
         crate::palette::GIMBAL_NEAR
@@ -193,34 +194,64 @@ fn gimbal_meter(ui: &mut egui::Ui, snapshot: &Snapshot, beta_degrees: f64, radia
     ));
 
     let lock = lock_value(conv, beta_degrees);
-    if locked {
+    // The user's own β may sit exactly on the lock while the rounded quaternion is a hair off it.
+    let at_lock = snapshot.gimbal.locked || beta_degrees == lock;
+    if at_lock {
         let warning = format!(
-            "Gimbal lock: β = {} ({} from the lock at β = {}): {}.",
-            angle_text(beta_degrees, radians, 3),
-            angle_text(margin, radians, 3),
+            "Gimbal lock: β = {}, the lock itself: {}.",
             angle_text(lock, radians, 0),
             snapshot.gimbal.survives.describe(conv)
         );
         ui.colored_label(ui.visuals().error_fg_color, RichText::new(warning).strong());
-        let warning_limit = fixed(GIMBAL_WARNING.to_degrees(), 0);
-        ui.label(format!(
-            "Within {warning_limit}° of the lock the first and third rings nearly line up: \
-             the body has lost a degree of freedom, and the angles shown are one of many that \
-             give this rotation."
-        ));
-    } else if near {
-        ui.colored_label(
-            fill,
-            format!(
-                "Approaching gimbal lock at β = {}: the {} turn (α) and the {} turn (γ) are \
-                 about nearly the same line, so small motions of the body need large changes \
-                 of α and γ.",
-                angle_text(lock, radians, 0),
-                conv.axes[0].letter(),
-                conv.axes[2].letter()
-            ),
+        ui.label(
+            "Here the angles lose a degree of freedom, not the body: it can still turn every \
+             way, but α and γ fix only one combination, so the angles shown are one of \
+             infinitely many that give this rotation.",
         );
+    } else if near {
+        let moved = sensitivity_sentence(conv, beta_degrees);
+        if warned {
+            let warning = format!(
+                "Near gimbal lock: β = {}, {} from the lock at β = {}. α and γ are still \
+                 unique, but ill-conditioned: {moved}.",
+                angle_text(beta_degrees, radians, 3),
+                angle_text(margin, radians, 3),
+                angle_text(lock, radians, 0),
+            );
+            ui.colored_label(ui.visuals().error_fg_color, RichText::new(warning).strong());
+            ui.label(format!(
+                "Only at β = {} itself do the angles (never the body) lose a degree of freedom.",
+                angle_text(lock, radians, 0),
+            ));
+        } else {
+            ui.colored_label(
+                fill,
+                format!(
+                    "Approaching gimbal lock at β = {}: the {} turn (α) and the {} turn (γ) are \
+                     about nearly the same line, so {moved}.",
+                    angle_text(lock, radians, 0),
+                    conv.axes[0].letter(),
+                    conv.axes[2].letter()
+                ),
+            );
+        }
     }
+}
+
+/// How far α and γ can move for 0.01° of body rotation at `beta_degrees`, from the core's
+/// [`EulerConvention::angle_sensitivity`], e.g. "0.01° of body rotation can move α and γ by up
+/// to 1.146° each (0.01°/|cos β|)".
+fn sensitivity_sentence(conv: EulerConvention, beta_degrees: f64) -> String {
+    const STEP_DEGREES: f64 = 0.01;
+    let moved = STEP_DEGREES * conv.angle_sensitivity(beta_degrees.to_radians());
+    // A β a rounding error off the lock gives astronomic numbers: keep them short.
+    let moved = if moved < 1e4 {
+        fixed(moved, 3)
+    } else {
+        format!("{moved:.2e}")
+    };
+    let det = if conv.is_proper() { "sin" } else { "cos" };
+    format!("0.01° of body rotation can move α and γ by up to {moved}° each (0.01°/|{det} β|)")
 }
 
 /// The lock nearest to the middle angle: ±90° (Tait-Bryan) or 0°/180° (proper Euler).

@@ -59,9 +59,18 @@ pub(super) fn show(
     polar_form(ui, rotation);
 
     ui.horizontal_wrapped(|ui| {
-        let flip = ui.button("−q").on_hover_text(
-            "store −q instead of q: the same rotation (q and −q rotate every vector alike)",
+        let half = rotation.polar().half_angle.to_degrees();
+        // The notes' reading keeps u and adds π; the polar form after the flip shows the other.
+        let readings = format!(
+            "half-angle α + π = {}° about u (the notes' −q = cos(α + π) + u sin(α + π)), or \
+             180° − α = {}° about −u",
+            fixed(half + 180.0, 4),
+            fixed(180.0 - half, 4)
         );
+        let flip = ui.button("−q").on_hover_text(format!(
+            "store −q instead of q: the same rotation (q and −q rotate every vector alike), \
+             read two ways: {readings}"
+        ));
         ui.label("flips the sign of all four numbers");
         if flip.clicked() {
             let negated = rotation.negated();
@@ -69,9 +78,12 @@ pub(super) fn show(
             panel.set_notice(
                 View::Quaternion,
                 Notice::info(
-                    "Now storing −q. The matrix, the Euler angles and the body did not move: q and \
-                     −q are the same rotation (the double cover), since v -> q v q* is unchanged \
-                     when q changes sign.",
+                    format!(
+                        "Now storing −q, read two ways: {readings}, as the polar form now shows. \
+                         The matrix, the Euler angles and the body did not move: q and −q are \
+                         the same rotation (the double cover), since v -> q v q* is unchanged \
+                         when q changes sign."
+                    ),
                     negated.wxyz(),
                 ),
             );
@@ -143,11 +155,20 @@ fn polar_form(ui: &mut egui::Ui, rotation: Rotation) {
         ))
         .monospace(),
     );
-    if half > 90.0 {
+    let [w, x, y, z] = rotation.wxyz();
+    if [x, y, z] == [0.0; 3] && w < 0.0 {
+        // The notes' rule "|b| = 0 ⇒ α = 0" covers q = 1 only: for q = −1, α = arccos(−1) = π.
         caption(
             ui,
-            "2α > 180°: the same as turning 360° − 2α the other way about u; −q has the \
-             half-angle 180° − α.",
+            "q = −1: |b| = 0, yet α = 180°, not 0 as the notes' rule \"|b| = 0 ⇒ α = 0\" says \
+             (that rule holds for q = 1 only): −1 = cos π + u sin π for every u. It is the \
+             identity rotation (2α = 360°), and u, shown as x, could be any unit vector.",
+        );
+    } else if half > 90.0 {
+        caption(
+            ui,
+            "2α > 180°: the same as turning 360° − 2α the other way about u; −q is half-angle \
+             α + π about u (the notes' form) or 180° − α about −u.",
         );
     }
 }

@@ -59,12 +59,15 @@ test('lab=tour: opening applies step 1, N and P step through the presets', async
   assert.ok(close(step1, [20, -15, 35], 1e-6), `step 1: ${step1}`);
   await page.mouse.click(650, 400); // focus the scene, not a text field
   await page.keyboard.press('n');
-  // Step 2: the notes' example matrix, X(30°)·Z(60°).
+  // Step 2: the notes' example matrix, X(30°)·Z(60°), in intrinsic XYZ.
   await page.waitForFunction(() => Math.abs(window.rotlab.state().matrix[0][0] - 0.5) < 1e-9);
   state = await page.evaluate(() => window.rotlab.state());
   const s = Math.sqrt(3);
   const want = [[0.5, -s / 2, 0], [0.75, s / 4, -0.5], [s / 4, 0.25, s / 2]];
   assert.ok(state.matrix.every((row, i) => close(row, want[i])), JSON.stringify(state.matrix));
+  // Shown in the convention the notes built it in: intrinsic X-Y′-Z″ (30°, 0°, 60°).
+  assert.equal(state.euler.seq, 'XYZ');
+  assert.deepEqual(state.euler.degrees, [30, 0, 60]);
   await settle(page);
   await screenshot(page, 'labs-tour-step2');
   await page.keyboard.press('p');

@@ -11,7 +11,7 @@ use rotlab_core::interp::slerp;
 use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
 mod common;
-use common::{app, label_number as number, settle};
+use common::{app, label_number as number, settle, shows};
 
 fn degrees(d: [f64; 3]) -> Rotation {
     Rotation::from_euler(EulerConvention::NOTES_XYZ, d.map(f64::to_radians)).expect("finite")
@@ -75,7 +75,17 @@ fn compose_orders_differ_and_the_inverse_reverses() {
         "{shown} vs {want}"
     );
     assert!(number(&harness, "‖S∘T − T∘S‖∞") > 0.1);
-    assert!(number(&harness, "‖(T∘S)⁻¹ − S⁻¹∘T⁻¹‖∞") < 1e-12);
+    // The notes (§2): "The inverse of S∘T is T⁻¹∘S⁻¹, not S⁻¹∘T⁻¹."
+    assert!(number(&harness, "‖(S∘T)⁻¹ − T⁻¹∘S⁻¹‖∞") < 1e-12);
+    let off = (s * t)
+        .inverse()
+        .angle_to(&(s.inverse() * t.inverse()))
+        .to_degrees();
+    assert!(off > 100.0, "{off}");
+    assert!(shows(
+        &harness,
+        &format!("S⁻¹∘T⁻¹ is {off:.4}° away from (S∘T)⁻¹")
+    ));
 }
 
 #[test]

@@ -165,7 +165,7 @@ fn tour_next_and_previous_apply_each_steps_preset() {
     assert_eq!(convention(&harness), EulerConvention::NOTES_XYZ);
     assert!(rotation(&harness).approx_eq(&xyz([20.0, -15.0, 35.0]), 1e-12));
 
-    // The Next button: the notes' example matrix, which is X(30°)·Z(60°).
+    // The Next button: the notes' example matrix, which is X(30°)·Z(60°), in intrinsic XYZ.
     harness.get_by_label("Next").click();
     settle(&mut harness);
     assert_step(&harness, 2);
@@ -184,6 +184,16 @@ fn tour_next_and_previous_apply_each_steps_preset() {
     let x30_z60 = Rotation::elementary(Axis::X, 30_f64.to_radians())
         * Rotation::elementary(Axis::Z, 60_f64.to_radians());
     assert!(rotation(&harness).approx_eq(&x30_z60, 1e-12));
+    // The notes built it from "some convenient Euler angles": intrinsic XYZ (30°, 0°, 60°),
+    // which the panel shows exactly.
+    assert_eq!(
+        convention(&harness),
+        EulerConvention::parse("XYZ").expect("valid")
+    );
+    assert_eq!(
+        harness.state().state.snapshot().euler_degrees,
+        [30.0, 0.0, 60.0]
+    );
 
     // The N and P keys.
     harness.key_press(egui::Key::N);

@@ -97,18 +97,19 @@ impl ComposeLab {
         ui.separator();
 
         ui.strong("The inverse undoes the last step first");
-        let inverse = ts.inverse();
-        let right = self.s.inverse() * self.t.inverse();
-        let wrong = self.t.inverse() * self.s.inverse();
-        ui.monospace(format!("(T∘S)⁻¹  = {}", common::quat_text(&inverse, 6)));
-        ui.monospace(format!("S⁻¹∘T⁻¹ = {}", common::quat_text(&right, 6)));
+        // The notes' form: "The inverse of S∘T is T⁻¹∘S⁻¹, not S⁻¹∘T⁻¹."
+        let inverse = st.inverse();
+        let right = self.t.inverse() * self.s.inverse();
+        let wrong = self.s.inverse() * self.t.inverse();
+        ui.monospace(format!("(S∘T)⁻¹  = {}", common::quat_text(&inverse, 6)));
+        ui.monospace(format!("T⁻¹∘S⁻¹ = {}", common::quat_text(&right, 6)));
         common::number(
             ui,
-            "‖(T∘S)⁻¹ − S⁻¹∘T⁻¹‖∞",
+            "‖(S∘T)⁻¹ − T⁻¹∘S⁻¹‖∞",
             common::quat_distance(&inverse, &right),
         );
         ui.monospace(format!(
-            "T⁻¹∘S⁻¹ is {:.4}° away from (T∘S)⁻¹",
+            "S⁻¹∘T⁻¹ is {:.4}° away from (S∘T)⁻¹",
             inverse.angle_to(&wrong).to_degrees()
         ));
         edit.map(Edit::Rotation)

@@ -1,6 +1,9 @@
 //! `lab=euler`: intrinsic versus extrinsic. The same three elementary rotations, played one by one
 //! about the moving body axes (left) and, in the reverse order, about the fixed world axes
 //! (right): both end in the same orientation.
+//!
+//! The notes use extrinsic x-y-z rotations only (and remark that authors differ in axes and
+//! order); the intrinsic reading is rotlab's.
 
 use egui::Color32;
 use rotlab_core::{Axis, EulerConvention, Rotation};

@@ -1,6 +1,9 @@
 //! `lab=infer`: Wahba's problem. Vector pairs (before → after = truth(before), optionally noisy),
 //! the best rotation from the core's `align_vectors`, its residual, and for a single pair the
 //! one-parameter family of rotations that all fit it.
+//!
+//! The notes pose the problem (§1: "infer the rotation that took the former to the latter") but do
+//! not solve it; the solution (the core's `align_vectors`) is rotlab's.
 
 use egui::Color32;
 use rotlab_core::align::{Alignment, VectorPair, align_vectors};

@@ -1,5 +1,9 @@
 //! `lab=interp`: four ways from rotation A to rotation B, side by side, with the path of a marked
 //! point, the halfway rotation (S∘S = T), the short and the long arc, and angular speed over t.
+//!
+//! The notes ask the question (§1: a rotation "halfway" between I and T, a canonical path) and
+//! list interpolation under "Missing stuff" (§9); the four methods here are rotlab's (slerp is
+//! the notes' power (e^{uα})^t = e^{uαt} applied to T = B∘A⁻¹, the rest the notes do not have).
 
 use egui::Color32;
 use rotlab_core::interp::{self, Arc};
@@ -55,6 +59,15 @@ pub struct InterpLab {
     arc: Arc,
     /// t ∈ [0, 1].
     pub player: Player,
+}
+
+/// Which sign of B's stored quaternion each arc ends on: `("q_B", "−q_B")` when `q_A·q_B ≥ 0`,
+/// else the other way round.
+fn arc_targets(a: &Rotation, b: &Rotation) -> (&'static str, &'static str) {
+    match Arc::of_stored_signs(a, b) {
+        Arc::Short => ("q_B", "−q_B"),
+        Arc::Long => ("−q_B", "q_B"),
+    }
 }
 
 impl Default for InterpLab {
@@ -156,15 +169,15 @@ impl InterpLab {
         self.player.controls(ui, "t");
         let t = self.player.t;
 
+        let (short_q, long_q) = arc_targets(&self.a, &self.b);
         ui.horizontal(|ui| {
             ui.label("slerp arc:");
-            ui.radio_value(&mut self.arc, Arc::Short, "short (q_B)");
-            ui.radio_value(&mut self.arc, Arc::Long, "long (−q_B)");
+            ui.radio_value(&mut self.arc, Arc::Short, format!("short (to {short_q})"));
+            ui.radio_value(&mut self.arc, Arc::Long, format!("long (to {long_q})"));
         });
         let dot = self.a.quat().dot(self.b.quat());
         ui.label(format!(
-            "q_A·q_B = {dot:.4}: the short arc uses {} q_B, the long one the other sign (q and −q are the same rotation).",
-            if dot >= 0.0 { "+" } else { "−" }
+            "q_A·q_B = {dot:.4}: the short arc goes to {short_q}, the long one to {long_q} (q and −q are the same rotation)."
         ));
         if ui.button("show slerp(t) in the panel").clicked() {
             edit = Some(interp::slerp_with(&self.a, &self.b, t, self.arc));
@@ -298,5 +311,31 @@ fn rotation_sample(rotation: Rotation) -> Sample {
     Sample {
         matrix: rotation.to_matrix(),
         rotation,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rotlab_core::Axis;
+
+    /// The notes (§8): "e^{uα} and −e^{uα} represent the same rotation", so from `q_A` the short
+    /// arc ends on `q_B` only when `q_A·q_B ≥ 0`, and on `−q_B` otherwise: the labels say which.
+    #[test]
+    fn arcs_are_labelled_by_the_sign_they_end_on() {
+        let a = Rotation::IDENTITY;
+        let z = Rotation::elementary(Axis::Z, 0.5);
+        // elementary(X, 5) has w = cos 2.5 < 0: q_A·q_B < 0 as stored.
+        for b in [z, z.negated(), Rotation::elementary(Axis::X, 5.0)] {
+            let (short, long) = arc_targets(&a, &b);
+            for (arc, label) in [(Arc::Short, short), (Arc::Long, long)] {
+                let end = interp::slerp_with(&a, &b, 1.0, arc).quat();
+                let want = if label == "q_B" { b.quat() } else { -b.quat() };
+                assert!(end.abs_diff_eq(want, 1e-12), "{label}: {end} vs {want}");
+                let short_way = a.quat().dot(end) >= 0.0;
+                assert_eq!(short_way, arc == Arc::Short, "{label}");
+            }
+        }
+        assert_eq!(arc_targets(&a, &z.negated()), ("−q_B", "q_B"));
     }
 }

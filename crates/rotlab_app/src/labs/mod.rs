@@ -1,4 +1,7 @@
-//! The experiments from the notes, one per [`LabKind`], opened from the Labs menu or `&lab=NAME`.
+//! The experiments, one per [`LabKind`], opened from the Labs menu or `&lab=NAME`. `compose`,
+//! `apply`, `2d` and the extrinsic half of `euler` work through the notes; `interp`, `spline` and
+//! `infer` answer questions the notes only pose (§1) or name (the abstract, §9 "Missing stuff"),
+//! with methods rotlab adds, and so does the intrinsic half of `euler`.
 //!
 //! Contract with the app: [`Labs::controls`] draws the open lab's controls (in a side panel) and
 //! may return an [`Edit`] to the main rotation; [`Labs::scene`] draws the open lab's 3D/2D view in

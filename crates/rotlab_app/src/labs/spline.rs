@@ -1,5 +1,7 @@
 //! `lab=spline`: keyframes and the core's C¹ squad spline through them, played as an animation,
 //! with the path of the body's nose beside piecewise slerp (which turns a corner at every key).
+//!
+//! Not from the notes: their abstract names splines ("not finished yet"); squad is rotlab's.
 
 use egui::Color32;
 use rotlab_core::interp::{self, Spline};

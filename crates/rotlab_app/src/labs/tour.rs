@@ -1,12 +1,13 @@
-//! `lab=tour`: a guided sequence of presets for a 50-minute lecture, following the notes: matrices,
-//! the plane, Euler angles and gimbal lock, intrinsic vs extrinsic, order matters, quaternions and
-//! the double cover, applying a rotation, interpolation, keyframes and inference.
+//! `lab=tour`: a guided sequence of presets for a 50-minute lecture. It follows the notes for
+//! matrices, the plane, Euler angles and gimbal lock, order matters, quaternions and the double
+//! cover, and applying a rotation; intrinsic vs extrinsic, interpolation, keyframes and inference
+//! are rotlab's additions (the notes only pose interpolation and inference as questions).
 //!
 //! Each step sets the main rotation and convention with one [`Preset`] (one edit, one undo entry,
 //! applied in the frame the step is chosen) and either lets the ordinary scene show it or opens
 //! another lab's view inside the tour. Steps given by Euler angles show exactly those angles.
 
-use rotlab_core::{Axis, DMat3, DVec3, EulerConvention, Rotation};
+use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
 use crate::state::{Edit, GivenEuler, LabKind, Preset, Target};
 
@@ -46,18 +47,15 @@ fn axis_degrees(axis: DVec3, degrees: f64) -> Target {
     )
 }
 
-/// The notes' example of a 3×3 special orthogonal matrix (section 3), rows as printed.
+/// The notes' example of a 3×3 special orthogonal matrix (section 3), which they say was built
+/// from "some convenient Euler angles": it is Rx(30°)·Rz(60°), intrinsic XYZ (30°, 0°, 60°)
+/// (the core's `notes_example_matrix_is_intrinsic_xyz_30_0_60` checks it against the rows as
+/// printed), so the panel shows exactly those angles.
 fn notes_matrix() -> Target {
-    let s = 3.0_f64.sqrt();
-    let rows = [
-        [0.5, -s / 2.0, 0.0],
-        [0.75, s / 4.0, -0.5],
-        [s / 4.0, 0.25, s / 2.0],
-    ];
-    Target::Rotation(
-        Rotation::from_matrix(DMat3::from_cols_array_2d(&rows).transpose())
-            .unwrap_or(Rotation::IDENTITY),
-    )
+    Target::Euler(GivenEuler {
+        convention: EulerConvention::parse("XYZ").unwrap_or(EulerConvention::NOTES_XYZ),
+        degrees: [30.0, 0.0, 60.0],
+    })
 }
 
 const STEPS: [Step; 13] = [
@@ -75,10 +73,13 @@ const STEPS: [Step; 13] = [
         title: "Rotations as matrices",
         text: "A rotation is a special orthogonal matrix: its columns are the images of x, y \
                and z, they are orthonormal, and its determinant is 1. This is the notes' example \
-               matrix. Composing rotations multiplies their matrices; the inverse is the \
-               transpose.",
+               matrix, built, they say, from \"some convenient Euler angles\": it is intrinsic \
+               X-Y′-Z″ (30°, 0°, 60°), Rx(30°)·Rz(60°), so every entry is a product of sines and \
+               cosines of 30° and 60° (halves and quarters of 1 and √3); in the notes' own x-y-z \
+               convention its angles would be (16.10°, −25.66°, 56.31°). Composing rotations \
+               multiplies their matrices; the inverse is the transpose.",
         formula: "R^T R = I,  det R = 1,  R⁻¹ = R^T",
-        convention: "xyz",
+        convention: "XYZ",
         rotation: notes_matrix,
         view: TourView::Scene,
     },

@@ -1,6 +1,7 @@
 //! The fragment keys that are about the app rather than the rotation: `lab`, `lecture`, `embed`.
 
-/// The experiments of the notes, each opened from the menu or with `&lab=NAME`.
+/// The experiments (which are the notes' and which rotlab adds: see `labs`), each opened from the
+/// menu or with `&lab=NAME`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum LabKind {
     /// `interp`: slerp, Euler lerp, matrix lerp and nlerp from A to B.

@@ -84,6 +84,8 @@ struct Measured {
     browser: BTreeMap<String, String>,
     /// ns per criterion iteration by `group/function`.
     core: BTreeMap<String, f64>,
+    /// µs of picking the scene's handles per pointer move (native, release).
+    pick_us: Option<f64>,
 }
 
 impl Measured {
@@ -109,12 +111,14 @@ pub(crate) fn run(args: &[String]) -> Result {
     let transfer = transfer(&dist)?;
     let browser = browser(&dist, &hello)?;
     let core = core()?;
+    let pick_us = picking()?;
     let m = Measured {
         rotlab_wasm,
         hello_wasm,
         dist: transfer,
         browser,
         core,
+        pick_us,
     };
 
     let mut out = std::io::stdout().lock();
@@ -204,6 +208,13 @@ fn table(m: &Measured) -> Table {
         &m.browser("idle_frames"),
         "",
         "0",
+    );
+    table.row(
+        "µs to find the handle under the pointer, per pointer move (native release, 1280×720)",
+        &m.pick_us
+            .map_or_else(|| "?".to_owned(), |us| format!("{us:.1}")),
+        "",
+        "≪ 1000",
     );
     let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
     for (label, ours, glam, nalgebra) in CORE_ROWS {
@@ -438,6 +449,39 @@ fn core() -> Result<BTreeMap<String, f64>> {
             Some((name.trim().to_owned(), ns.parse().ok()?))
         })
         .collect())
+}
+
+/// The picking measurement: the app's ignored test `picking_cost_per_pointer_move` in release,
+/// which prints `pick_us_per_move=N`.
+fn picking() -> Result<Option<f64>> {
+    eprintln!("xtask: bench: picking the scene's handles (native release test)");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let output = Command::new(cargo)
+        .args([
+            "test",
+            "--release",
+            "-p",
+            "rotlab_app",
+            "--lib",
+            "picking_cost_per_pointer_move",
+            "--",
+            "--ignored",
+            "--nocapture",
+        ])
+        .current_dir(root())
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run the picking measurement: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "the picking measurement failed ({})",
+            output.status
+        ));
+    }
+    Ok(String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .find_map(|line| line.trim().strip_prefix("pick_us_per_move="))
+        .and_then(|v| v.parse().ok()))
 }
 
 fn batch(name: &str) -> f64 {

@@ -286,6 +286,33 @@ mod tests {
         }
     }
 
+    /// `cargo xtask bench` runs this in release and prints its figure (a measurement, so no
+    /// timing is asserted): finding the rings on screen and the one under the pointer, as every
+    /// pointer move over the scene does.
+    #[test]
+    #[ignore = "a measurement: run by `cargo xtask bench`"]
+    fn picking_cost_per_pointer_move() {
+        let camera = OrbitCamera::default();
+        let scene = egui::Rect::from_min_size(egui::pos2(340.0, 30.0), egui::vec2(940.0, 690.0));
+        let desc = desc([30.0, 20.0, 40.0]);
+        let moves = 2000;
+        let started = std::time::Instant::now();
+        let mut hits = 0;
+        for k in 0..moves {
+            let t = k as f32 / moves as f32;
+            let p = scene.min
+                + egui::vec2(
+                    t * scene.width(),
+                    (0.5 + 0.4 * (9.0 * t).sin()) * scene.height(),
+                );
+            let rings = rings(&desc, &camera, scene);
+            hits += usize::from(pick(&rings, &camera, p, PICK_MOUSE).is_some());
+        }
+        let us = started.elapsed().as_secs_f64() * 1e6 / f64::from(moves);
+        println!("pick_us_per_move={us:.2} (hits {hits} of {moves})");
+        assert!(hits > 0, "the path crosses the rings");
+    }
+
     #[test]
     fn every_ring_has_a_grab_point_that_picks_it() {
         let camera = OrbitCamera::default();

@@ -38,17 +38,12 @@ fn reported_euler(harness: &Harness<'_, RotlabApp>) -> String {
 fn drag_slider(harness: &mut Harness<'_, RotlabApp>, label: &str, fraction: f32, moves: usize) {
     let rect = harness.get_by_role_and_label(Role::Slider, label).rect();
     let start = rect.center();
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(harness, start);
     for i in 1..=moves {
         let x = fraction * rect.width() * i as f32 / moves as f32;
-        harness.hover_at(start + egui::vec2(x, 0.0));
-        harness.run();
+        common::move_to(harness, start + egui::vec2(x, 0.0));
     }
-    harness.drop_at(start + egui::vec2(fraction * rect.width(), 0.0));
-    harness.run();
+    common::release(harness, start + egui::vec2(fraction * rect.width(), 0.0));
 }
 
 #[test]
@@ -59,19 +54,17 @@ fn one_slider_drag_is_one_undo_entry() {
     // The drag by hand, to watch every frame: each one moves the rotation.
     let rect = harness.get_by_role_and_label(Role::Slider, "α").rect();
     let start = rect.center();
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(&mut harness, start);
     for i in 1..=10 {
-        harness.hover_at(start + egui::vec2(0.04 * rect.width() * i as f32, 0.0));
-        harness.run();
+        common::move_to(
+            &mut harness,
+            start + egui::vec2(0.04 * rect.width() * i as f32, 0.0),
+        );
         let now = rotation(&harness).wxyz();
         frames_changed += usize::from(now != last);
         last = now;
     }
-    harness.drop_at(start + egui::vec2(0.4 * rect.width(), 0.0));
-    harness.run();
+    common::release(&mut harness, start + egui::vec2(0.4 * rect.width(), 0.0));
     assert!(
         frames_changed >= 9,
         "the drag moved the body live: {frames_changed}"

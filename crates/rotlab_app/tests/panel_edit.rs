@@ -238,13 +238,12 @@ fn panel_beta_dragged_to_90_warns_and_the_sliders_do_not_jump() {
     // Drag β with the pointer, past the right end of its rail.
     let rect = harness.get_by_role_and_label(Role::Slider, "β").rect();
     let start = rect.center();
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(&mut harness, start);
     for i in 1..=8 {
-        harness.hover_at(start + egui::vec2(i as f32 * rect.width() / 8.0 + 5.0, 0.0));
-        harness.run();
+        common::move_to(
+            &mut harness,
+            start + egui::vec2(i as f32 * rect.width() / 8.0 + 5.0, 0.0),
+        );
     }
     // Mid-drag, at the lock: β = 90°, and α and γ are still the user's 20° and 10°.
     close(slider(&harness, "β"), 90.0, 1e-9, "β");
@@ -253,8 +252,7 @@ fn panel_beta_dragged_to_90_warns_and_the_sliders_do_not_jump() {
     assert!(shows(&harness, "Gimbal lock: β ="));
     assert!(shows(&harness, "only γ − α is determined"));
     assert!(harness.state().state_json().contains("\"locked\":true"));
-    harness.drop_at(start + egui::vec2(rect.width() + 5.0, 0.0));
-    harness.run();
+    common::release(&mut harness, start + egui::vec2(rect.width() + 5.0, 0.0));
     // After the drag, too, the numbers stay while they still describe the rotation.
     close(slider(&harness, "α"), 20.0, 0.0, "α after the drag");
     close(slider(&harness, "γ"), 10.0, 0.0, "γ after the drag");
@@ -263,13 +261,7 @@ fn panel_beta_dragged_to_90_warns_and_the_sliders_do_not_jump() {
         [20f64, 90.0, 10.0].map(f64::to_radians),
     )
     .expect("finite");
-    assert!(
-        harness
-            .state()
-            .state
-            .world_from_body()
-            .approx_eq(&want, 1e-12)
-    );
+    assert!(common::rotation(&harness).approx_eq(&want, 1e-12));
 }
 
 #[test]
@@ -352,13 +344,7 @@ fn panel_radians_toggle() {
         [std::f64::consts::PI / 6.0, 0.0, 0.0],
     )
     .expect("finite");
-    assert!(
-        harness
-            .state()
-            .state
-            .world_from_body()
-            .approx_eq(&want, 1e-6)
-    );
+    assert!(common::rotation(&harness).approx_eq(&want, 1e-6));
     harness.get_by_label("degrees").click_accesskit();
     harness.run();
     close(slider(&harness, "α"), 30.0, 1e-4, "α back in degrees");
@@ -462,13 +448,7 @@ fn panel_axis_angle_and_rotation_vector_edit() {
         .set_value_accesskit(std::f64::consts::PI);
     harness.run();
     let half_turn = Rotation::from_quat_wxyz([0.0, 0.0, 0.0, 1.0]).expect("nonzero");
-    assert!(
-        harness
-            .state()
-            .state
-            .world_from_body()
-            .approx_eq(&half_turn, 1e-12)
-    );
+    assert!(common::rotation(&harness).approx_eq(&half_turn, 1e-12));
     close(field(&harness, "angle"), 180.0, 1e-9, "angle follows");
 }
 
@@ -527,13 +507,7 @@ fn panel_paste_box_reads_what_the_core_parses() {
         [30f64.to_radians(), 0.0, 0.0],
     )
     .expect("finite");
-    assert!(
-        harness
-            .state()
-            .state
-            .world_from_body()
-            .approx_eq(&want, 1e-12)
-    );
+    assert!(common::rotation(&harness).approx_eq(&want, 1e-12));
 }
 
 #[test]

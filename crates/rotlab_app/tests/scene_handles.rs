@@ -56,10 +56,7 @@ fn drag_ring(harness: &mut Harness<'_, RotlabApp>, i: usize, sweep: f64) {
         })
         .expect("some point");
     let start = ring_point(harness, i, t0).expect("in front");
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(harness, start);
     let steps = 12;
     let mut last = start;
     for k in 1..=steps {
@@ -68,11 +65,9 @@ fn drag_ring(harness: &mut Harness<'_, RotlabApp>, i: usize, sweep: f64) {
         if let Some(p) = ring_point(harness, i, t0 + swept - turned) {
             last = p;
         }
-        harness.hover_at(last);
-        harness.run();
+        common::move_to(harness, last);
     }
-    harness.drop_at(last);
-    harness.run();
+    common::release(harness, last);
 }
 
 fn check_ring(fragment: &str, i: usize, sweep: f64) {
@@ -95,13 +90,7 @@ fn check_ring(fragment: &str, i: usize, sweep: f64) {
     // The state reports what the panel shows, and the rotation is the one the angles make.
     let conv = harness.state().state.convention();
     let want = Rotation::from_euler(conv, after.map(f64::to_radians)).expect("finite");
-    assert!(
-        harness
-            .state()
-            .state
-            .world_from_body()
-            .approx_eq(&want, 1e-12)
-    );
+    assert!(common::rotation(&harness).approx_eq(&want, 1e-12));
     // One drag, one undo entry.
     harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
     harness.run();
@@ -133,16 +122,11 @@ fn a_drag_on_empty_space_orbits() {
     let yaw = harness.state().state_json();
     // The top-right corner of the scene holds no ring.
     let start = egui::pos2(1180.0, 120.0);
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(&mut harness, start);
     for k in 1..=5 {
-        harness.hover_at(start + egui::vec2(-20.0 * k as f32, 0.0));
-        harness.run();
+        common::move_to(&mut harness, start + egui::vec2(-20.0 * k as f32, 0.0));
     }
-    harness.drop_at(start + egui::vec2(-100.0, 0.0));
-    harness.run();
+    common::release(&mut harness, start + egui::vec2(-100.0, 0.0));
     assert_eq!(
         harness.state().state.world_from_body().wxyz(),
         before.wxyz()
@@ -163,20 +147,15 @@ fn dragging_the_body_turns_it_with_the_arcball_as_one_undo_entry() {
         .find(|(id, _)| id == "body")
         .expect("the body has a handle");
     let start = egui::pos2(x, y);
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(&mut harness, start);
     for k in 1..=6 {
-        harness.hover_at(start + egui::vec2(10.0 * k as f32, 0.0));
-        harness.run();
+        common::move_to(&mut harness, start + egui::vec2(10.0 * k as f32, 0.0));
         assert!(
             common::shows(&harness, "α"),
             "the panel follows while the body turns"
         );
     }
-    harness.drop_at(start + egui::vec2(60.0, 0.0));
-    harness.run();
+    common::release(&mut harness, start + egui::vec2(60.0, 0.0));
     let after = harness.state().state.world_from_body();
     let turn = after.after(&before.inverse());
     let (axis, angle) = turn.to_axis_angle();
@@ -256,16 +235,11 @@ fn drag_handle(harness: &mut Harness<'_, RotlabApp>, id: &str, by: egui::Vec2, s
         .find(|(h, _)| h == id)
         .unwrap_or_else(|| panic!("no {id} handle"));
     let start = egui::pos2(x, y);
-    harness.hover_at(start);
-    harness.run();
-    harness.drag_at(start);
-    harness.run();
+    common::press(harness, start);
     for k in 1..=steps {
-        harness.hover_at(start + by * (k as f32 / steps as f32));
-        harness.run();
+        common::move_to(harness, start + by * (k as f32 / steps as f32));
     }
-    harness.drop_at(start + by);
-    harness.run();
+    common::release(harness, start + by);
 }
 
 #[test]

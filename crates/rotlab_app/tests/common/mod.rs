@@ -51,6 +51,31 @@ pub fn label_number(harness: &Harness<'_, RotlabApp>, prefix: &str) -> f64 {
         .unwrap_or_else(|e| panic!("'{text}': {e}"))
 }
 
+/// The app's rotation.
+pub fn rotation(harness: &Harness<'_, RotlabApp>) -> rotlab_core::Rotation {
+    harness.state().state.world_from_body()
+}
+
+/// Hovers at `p` and presses the primary button there, a frame each.
+pub fn press(harness: &mut Harness<'_, RotlabApp>, p: egui::Pos2) {
+    harness.hover_at(p);
+    harness.run();
+    harness.drag_at(p);
+    harness.run();
+}
+
+/// Moves the pointer (held or not) to `p` and runs a frame.
+pub fn move_to(harness: &mut Harness<'_, RotlabApp>, p: egui::Pos2) {
+    harness.hover_at(p);
+    harness.run();
+}
+
+/// Releases the primary button at `p` and runs a frame.
+pub fn release(harness: &mut Harness<'_, RotlabApp>, p: egui::Pos2) {
+    harness.drop_at(p);
+    harness.run();
+}
+
 /// The stored quaternion (w, x, y, z) of the app's rotation.
 pub fn wxyz(harness: &Harness<'_, RotlabApp>) -> [f64; 4] {
     harness.state().state.world_from_body().wxyz()

@@ -2,7 +2,7 @@
 // and the Euler angles a link, rotlab.set or a tour step gives are the ones shown and reported.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot, BASE_URL } from './harness.mjs';
+import { launch, open, openTouch, closeAll, settle, screenshot } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -151,15 +151,8 @@ test('the body dragged at its handle turns with the arcball, as one undo entry',
 });
 
 test('on a phone a finger on a ring turns it (390×844, touch)', async () => {
-  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 1 });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(`${BASE_URL}?backend=webgl2#euler=xyz,30,20,40`);
-  await page.evaluate(() => window.rotlab.ready);
+  const { page, context, errors, touch } = await openTouch(browser, { fragment: 'euler=xyz,30,20,40' });
   await settle(page);
-  const cdp = await context.newCDPSession(page);
-  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
   const ring = (await page.evaluate(() => window.rotlab.handles())).find((h) => h.id === 'ring:2');
   assert.ok(ring, 'the γ ring has a handle on the phone');
   const [cx, cy] = await page.evaluate(() => window.rotlab.project([0, 0, 0]));

@@ -77,6 +77,21 @@ export async function open(browser, { backend = BACKEND, fragment = '', viewport
   return { page, context, errors, readyMs };
 }
 
+/// Opens the page in a touch-screen phone context (`hasTouch`, `isMobile`) on WebGL2; `touch(type,
+/// points)` sends a DevTools touch event with points [[x, y], …]. Collects console errors.
+export async function openTouch(browser, { fragment = '', viewport = { width: 390, height: 844 }, deviceScaleFactor = 1 } = {}) {
+  const context = await browser.newContext({ viewport, hasTouch: true, isMobile: true, deviceScaleFactor });
+  openContexts.add(context);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(`${BASE_URL}?backend=webgl2${fragment ? `#${fragment}` : ''}`);
+  await page.evaluate(() => window.rotlab.ready);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  return { page, context, errors, touch };
+}
+
 /// Makes egui repaint (it is reactive) and waits for the frame to be presented.
 export async function settle(page) {
   await page.mouse.move(5, 5);

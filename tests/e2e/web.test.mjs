@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
-import { launch, open, closeAll, settle, screenshot, distinctColours, BASE_URL } from './harness.mjs';
+import { launch, open, openTouch, closeAll, settle, screenshot, distinctColours, BASE_URL } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -137,14 +137,7 @@ test('embedded: the example slide drives rotlab through postMessage; bad shapes 
 });
 
 test('touch at 390×844: one finger orbits, two fingers pinch-zoom', async () => {
-  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(`${BASE_URL}?backend=webgl2#euler=xyz,30,20,10`);
-  await page.evaluate(() => window.rotlab.ready);
-  const cdp = await context.newCDPSession(page);
-  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  const { page, context, errors, touch } = await openTouch(browser, { fragment: 'euler=xyz,30,20,10', deviceScaleFactor: 2 });
   const before = (await page.evaluate(() => window.rotlab.state())).camera;
   // The scene is the upper part of a narrow window (the panel goes under it). A finger on a ring
   // turns the ring: this one starts at the scene's left edge, on no ring, and orbits.

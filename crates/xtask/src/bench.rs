@@ -415,9 +415,9 @@ fn browser(dist: &Path, hello: &Path) -> Result<BTreeMap<String, String>> {
 /// Runs the core's criterion benches briefly; returns ns per iteration by `group/function`.
 fn core() -> Result<BTreeMap<String, f64>> {
     eprintln!("xtask: bench: core (criterion, short measurement)");
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let output = Command::new(cargo)
-        .args([
+    let stdout = cargo_stdout(
+        "cargo bench",
+        &[
             "bench",
             "-p",
             "rotlab_core",
@@ -431,16 +431,10 @@ fn core() -> Result<BTreeMap<String, f64>> {
             "--measurement-time",
             "1",
             "--noplot",
-        ])
-        .current_dir(root())
-        .stderr(std::process::Stdio::inherit())
-        .output()
-        .map_err(|e| format!("cannot run cargo bench: {e}"))?;
-    if !output.status.success() {
-        return Err(format!("cargo bench failed ({})", output.status));
-    }
+        ],
+    )?;
     // bencher format: `test to_euler/rotlab XYZ ... bench:         512 ns/iter (+/- 7)`
-    Ok(String::from_utf8_lossy(&output.stdout)
+    Ok(stdout
         .lines()
         .filter_map(|line| {
             let rest = line.strip_prefix("test ")?;
@@ -455,9 +449,9 @@ fn core() -> Result<BTreeMap<String, f64>> {
 /// which prints `pick_us_per_move=N`.
 fn picking() -> Result<Option<f64>> {
     eprintln!("xtask: bench: picking the scene's handles (native release test)");
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
-    let output = Command::new(cargo)
-        .args([
+    let stdout = cargo_stdout(
+        "the picking measurement",
+        &[
             "test",
             "--release",
             "-p",
@@ -467,21 +461,28 @@ fn picking() -> Result<Option<f64>> {
             "--",
             "--ignored",
             "--nocapture",
-        ])
+        ],
+    )?;
+    Ok(stdout
+        .lines()
+        .find_map(|line| line.trim().strip_prefix("pick_us_per_move="))
+        .and_then(|v| v.split_whitespace().next()?.parse().ok()))
+}
+
+/// The standard output of `cargo ARGS` in the workspace (its errors go to ours); `what` names
+/// it in the error when it fails.
+fn cargo_stdout(what: &str, args: &[&str]) -> Result<String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
+    let output = Command::new(cargo)
+        .args(args)
         .current_dir(root())
         .stderr(std::process::Stdio::inherit())
         .output()
-        .map_err(|e| format!("cannot run the picking measurement: {e}"))?;
+        .map_err(|e| format!("cannot run {what}: {e}"))?;
     if !output.status.success() {
-        return Err(format!(
-            "the picking measurement failed ({})",
-            output.status
-        ));
+        return Err(format!("{what} failed ({})", output.status));
     }
-    Ok(String::from_utf8_lossy(&output.stdout)
-        .lines()
-        .find_map(|line| line.trim().strip_prefix("pick_us_per_move="))
-        .and_then(|v| v.parse().ok()))
+    Ok(String::from_utf8_lossy(&output.stdout).into_owned())
 }
 
 fn batch(name: &str) -> f64 {

@@ -116,6 +116,7 @@ mod conjugation;
 mod eigen;
 mod error;
 mod euler;
+mod euler_conversion;
 pub mod interp;
 mod matrix;
 mod random;

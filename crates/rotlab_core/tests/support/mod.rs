@@ -1,5 +1,5 @@
 //! Helpers shared by the core's tests, so each exists once: the integration
-//! tests use it as `mod support;`, the unit tests (`src/tests.rs`) and the
+//! tests use it as `mod support;`, the unit tests (`src/tests/`) and the
 //! accuracy example through `#[path]`. Quaternions are compared with
 //! [`Rotation::max_abs_diff`](rotlab_core::Rotation::max_abs_diff).
 

@@ -269,3 +269,30 @@ fn the_axis_tip_turns_the_axis_and_the_arc_end_the_angle() {
         "θ moved: {theta0} -> {theta2}"
     );
 }
+
+#[test]
+fn snapshots_of_a_hovered_ring_and_an_arcball_drag() {
+    let mut harness = app("euler=xyz,30,20,40");
+    let handle = |harness: &Harness<'_, RotlabApp>, id: &str| {
+        let (_, [x, y]) = harness
+            .state()
+            .handles()
+            .into_iter()
+            .find(|(h, _)| h == id)
+            .unwrap_or_else(|| panic!("no {id} handle"));
+        egui::pos2(x, y)
+    };
+    let ring = handle(&harness, "ring:1");
+    common::move_to(&mut harness, ring);
+    harness.snapshot("scene_ring_hovered");
+    let body = handle(&harness, "body");
+    common::press(&mut harness, body);
+    for k in 1..=4 {
+        common::move_to(
+            &mut harness,
+            body + egui::vec2(12.0 * k as f32, -6.0 * k as f32),
+        );
+    }
+    harness.snapshot("scene_arcball_drag");
+    common::release(&mut harness, body + egui::vec2(48.0, -24.0));
+}

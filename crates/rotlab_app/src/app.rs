@@ -9,8 +9,7 @@ use crate::labs::Labs;
 use crate::platform;
 use crate::scene::{self, OrbitCamera, SceneDesc};
 use crate::state::{
-    AppState, Edit, Edits, EmbedMode, FragmentError, Gesture, GivenEuler, Preset, Snapshot, Target,
-    api,
+    AppState, Edit, Edits, EmbedMode, FragmentError, GivenEuler, Preset, Snapshot, api,
 };
 use crate::ui::{self, PanelState};
 
@@ -227,13 +226,19 @@ impl RotlabApp {
     fn central_panel(&mut self, ui: &mut egui::Ui, snapshot: &Snapshot, edits: &mut Edits) {
         let frame = scene::unfilled(egui::Frame::central_panel(ui.style()));
         egui::CentralPanel::default().frame(frame).show(ui, |ui| {
-            let drawn = self
-                .state
-                .lab()
-                .is_some_and(|lab| self.labs.scene(ui, lab, &mut self.camera, &self.state));
+            self.handles.clear();
+            let drawn = self.state.lab().is_some_and(|lab| {
+                self.labs.scene(
+                    ui,
+                    lab,
+                    &mut self.camera,
+                    &self.state,
+                    edits,
+                    &mut self.handles,
+                )
+            });
             if drawn {
                 self.scene_rect = ui.max_rect();
-                self.handles.clear();
             } else {
                 let desc = SceneDesc {
                     euler_angles: snapshot.euler_degrees.map(f64::to_radians),
@@ -242,16 +247,8 @@ impl RotlabApp {
                 let output =
                     scene::show_with_handles(ui, &mut self.camera, &desc, self.selected_ring);
                 self.scene_rect = output.response.rect;
+                edits.extend(ui::scene_edits(&output, snapshot));
                 self.handles = output.handles;
-                if let Some(turn) = output.turn {
-                    edits.push(ring_turn_edit(snapshot, turn));
-                }
-                if let Some(body) = output.body {
-                    edits.push(Edit::Gesture(
-                        Gesture::new(body.handle, body.started),
-                        Target::Rotation(body.rotation),
-                    ));
-                }
                 self.panel.set_body_dragging(output.body_held);
             }
         });
@@ -272,7 +269,7 @@ impl RotlabApp {
                 if let Some(i) = self.selected_ring {
                     let mut shown = self.state.euler_degrees();
                     let conv = self.state.convention();
-                    shown[i] = in_range(conv, i, shown[i] + degrees);
+                    shown[i] = ui::in_range(conv, i, shown[i] + degrees);
                     edits.push(Edit::Euler(GivenEuler {
                         convention: conv,
                         degrees: shown,
@@ -305,39 +302,6 @@ impl RotlabApp {
                 }
             }
         }
-    }
-}
-
-/// Degrees a ring snaps to while Ctrl is held.
-const RING_SNAP_DEGREES: f64 = 5.0;
-
-/// The edit a ring drag makes: the shown Euler angles with the ring's angle set to what the drag
-/// asks for, the other two kept exactly; one gesture from press to release.
-fn ring_turn_edit(snapshot: &Snapshot, turn: scene::RingTurn) -> Edit {
-    let mut degrees = snapshot.euler_degrees;
-    let mut wanted = turn.to_radians.to_degrees();
-    if turn.snap {
-        wanted = (wanted / RING_SNAP_DEGREES).round() * RING_SNAP_DEGREES;
-    }
-    degrees[turn.angle_index] = in_range(snapshot.convention, turn.angle_index, wanted);
-    Edit::Gesture(
-        Gesture::new(("ring", turn.angle_index), turn.started),
-        Target::Euler(GivenEuler {
-            convention: snapshot.convention,
-            degrees,
-        }),
-    )
-}
-
-/// Angle `i` of `conv` brought into its range: the first and third wrap into (−180°, 180°], the
-/// middle one stops at the ends of its range (as its slider does).
-fn in_range(conv: rotlab_core::EulerConvention, i: usize, degrees: f64) -> f64 {
-    let (lo, hi) = conv.angle_range_degrees(i);
-    if i == 1 {
-        degrees.clamp(lo, hi)
-    } else {
-        let wrapped = (degrees + 180.0).rem_euclid(360.0) - 180.0;
-        if wrapped == -180.0 { 180.0 } else { wrapped }
     }
 }
 

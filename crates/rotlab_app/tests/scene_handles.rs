@@ -296,3 +296,29 @@ fn snapshots_of_a_hovered_ring_and_an_arcball_drag() {
     harness.snapshot("scene_arcball_drag");
     common::release(&mut harness, body + egui::vec2(48.0, -24.0));
 }
+
+#[test]
+fn the_apply_labs_probe_is_dragged_over_its_sphere() {
+    let mut harness = app("lab=apply&euler=xyz,30,20,40");
+    let before = harness.state().state.world_from_body();
+    let v = |harness: &Harness<'_, RotlabApp>| {
+        ["vx", "vy", "vz"].map(|name| common::field(harness, name))
+    };
+    let v0 = v(&harness);
+    drag_handle(&mut harness, "probe", egui::vec2(-50.0, 40.0), 6);
+    let v1 = v(&harness);
+    let length = |v: [f64; 3]| DVec3::from_array(v).length();
+    assert!(
+        (length(v1) - length(v0)).abs() < 1e-6,
+        "|v| kept: {v0:?} -> {v1:?}"
+    );
+    assert!(
+        DVec3::from_array(v1).angle_between(DVec3::from_array(v0)) > 0.1,
+        "v moved: {v0:?} -> {v1:?}"
+    );
+    assert_eq!(
+        harness.state().state.world_from_body().wxyz(),
+        before.wxyz(),
+        "dragging v does not turn the body"
+    );
+}

@@ -6,7 +6,7 @@ use rotlab_core::{DQuat, DVec3};
 
 use super::common::{self, vec_text};
 use crate::scene::{OrbitCamera, SceneDesc};
-use crate::state::{AppState, Edit};
+use crate::state::{AppState, Edit, Edits};
 
 /// The apply lab's state: the probe vector (world coordinates).
 #[derive(Debug)]
@@ -94,21 +94,37 @@ impl ApplyLab {
         None
     }
 
-    pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
+    /// The probe v and T(v) in the scene: the tip of v, the body, the axis and the angle are
+    /// handles (their edits of the main rotation go to `edits`; v follows its own drag).
+    pub fn scene(
+        &mut self,
+        ui: &mut egui::Ui,
+        camera: &mut OrbitCamera,
+        state: &AppState,
+        edits: &mut Edits,
+        handles: &mut Vec<(String, egui::Pos2)>,
+    ) {
         let desc = SceneDesc {
             show_gimbal: false,
             probe: Some(self.v),
             ..SceneDesc::new(state.world_from_body(), state.convention())
         };
         let rect = ui.available_rect_before_wrap();
-        common::view(
+        let (_, output) = common::view_with_handles(
             ui,
             "apply",
             rect,
             camera,
             &desc,
-            "v (cyan) and T(v) (orange)",
+            "v (cyan) and T(v) (orange): drag the tip of v",
             egui::Color32::from_gray(220),
         );
+        if let Some(output) = output {
+            if let Some(v) = output.probe {
+                self.v = v;
+            }
+            edits.extend(crate::ui::scene_edits(&output, &state.snapshot()));
+            *handles = output.handles;
+        }
     }
 }

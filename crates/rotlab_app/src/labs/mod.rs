@@ -23,7 +23,7 @@ mod tour;
 
 use crate::command::Command;
 use crate::scene::OrbitCamera;
-use crate::state::{AppState, Edit, LabKind};
+use crate::state::{AppState, Edit, Edits, LabKind};
 
 /// The transient state of every lab (sliders, keyframes, play position). Not persisted.
 #[derive(Debug, Default)]
@@ -74,11 +74,13 @@ impl Labs {
         lab: LabKind,
         camera: &mut OrbitCamera,
         state: &AppState,
+        edits: &mut Edits,
+        handles: &mut Vec<(String, egui::Pos2)>,
     ) -> bool {
         match lab {
             LabKind::Interp => self.interp.scene(ui, camera, state),
             LabKind::Compose => self.compose.scene(ui, camera, state),
-            LabKind::Apply => self.apply.scene(ui, camera, state),
+            LabKind::Apply => self.apply.scene(ui, camera, state, edits, handles),
             LabKind::Infer => self.infer.scene(ui, camera, state),
             LabKind::Euler => self.euler.scene(ui, camera, state),
             LabKind::TwoD => self.plane.scene(ui),
@@ -86,7 +88,7 @@ impl Labs {
             LabKind::Tour => {
                 return match self.tour.view() {
                     tour::TourView::Lab(inner) if inner != LabKind::Tour => {
-                        self.scene(ui, inner, camera, state)
+                        self.scene(ui, inner, camera, state, edits, handles)
                     }
                     _ => false,
                 };

@@ -50,6 +50,8 @@ pub struct SceneOutput {
     pub body: Option<BodyTurn>,
     /// The body is held (the button is down on it), whether or not it moved this frame.
     pub body_held: bool,
+    /// The probe v dragged to here (world coordinates; its length kept).
+    pub probe: Option<DVec3>,
     /// Every handle shown: its id (`ring:0`…`ring:2` by angle index, `body`) and a point
     /// (points) where a press grabs it.
     pub handles: Vec<(String, egui::Pos2)>,
@@ -61,6 +63,8 @@ enum Grab {
     Ring(RingGrab),
     Body(BodyGrab),
     Axis(AxisGrab),
+    /// The tip of the probe v, on its sphere (of this radius).
+    Probe(f64),
 }
 
 /// The tip of the axis u (`angle` false: u follows the pointer over its sphere, θ kept) or the
@@ -131,7 +135,7 @@ pub fn show_with_handles(
     if response.drag_started() {
         grab = start_grab(ui, rect, desc, &rings, camera, &ball, tolerance);
     }
-    let (mut turn, mut body) = (None, None);
+    let (mut turn, mut body, mut probe) = (None, None, None);
     if response.double_clicked() {
         *camera = OrbitCamera::default();
     } else if response.dragged() {
@@ -150,7 +154,11 @@ pub fn show_with_handles(
             (Some(Grab::Axis(g)), Some(now)) if response.drag_delta() != egui::Vec2::ZERO => {
                 body = drag_axis(camera, rect, g, now);
             }
-            (Some(Grab::Body(_) | Grab::Axis(_)), _) => {}
+            (Some(Grab::Probe(radius)), Some(now)) => {
+                let (origin, dir) = ray(camera, rect, now);
+                probe = Some(sphere_point(origin, dir, *radius));
+            }
+            (Some(Grab::Body(_) | Grab::Axis(_) | Grab::Probe(_)), _) => {}
             _ => {
                 let drag = response.drag_delta();
                 camera.orbit(drag.x, drag.y, ORBIT_SENSITIVITY);
@@ -183,9 +191,11 @@ pub fn show_with_handles(
         turn,
         body,
         body_held: matches!(grab, Some(Grab::Body(_))),
+        probe,
         handles: handle_points(&rings, camera, &ball, rect)
             .into_iter()
             .chain(axis_points(desc, camera, rect))
+            .chain(probe_point(desc, camera, rect))
             .collect(),
     }
 }
@@ -256,6 +266,11 @@ fn start_grab(
     });
     let p = origin.filter(|_| !shift && !secondary && !pinch)?;
     let started = ui.ctx().cumulative_pass_nr();
+    if let Some(v) = desc.probe
+        && on_screen(camera, rect, v).is_some_and(|s| s.distance(p) <= tolerance + 4.0)
+    {
+        return Some(Grab::Probe(v.length()));
+    }
     if let Some((angle, arc)) = axis_pick(desc, camera, rect, p, tolerance) {
         return Some(Grab::Axis(AxisGrab {
             angle,
@@ -291,6 +306,28 @@ fn on_screen(camera: &OrbitCamera, rect: egui::Rect, world: DVec3) -> Option<egu
         .matrices(rect.aspect_ratio())
         .project(world.as_vec3())
         .map(|uv| rect.min + egui::vec2(uv.x * rect.width(), uv.y * rect.height()))
+}
+
+/// The pointer ray through `p` (world origin and unit direction).
+fn ray(camera: &OrbitCamera, rect: egui::Rect, p: egui::Pos2) -> (DVec3, DVec3) {
+    let uv = glam::Vec2::new(
+        (p.x - rect.min.x) / rect.width(),
+        (p.y - rect.min.y) / rect.height(),
+    );
+    let (origin, dir) = camera.matrices(rect.aspect_ratio()).ray(uv);
+    (origin.as_dvec3(), dir.as_dvec3())
+}
+
+/// Where a ray first meets the sphere of `radius` about the origin, or, when it misses, the point
+/// of the sphere nearest to it (on the outline as seen from the eye).
+fn sphere_point(origin: DVec3, dir: DVec3, radius: f64) -> DVec3 {
+    let nearest = origin - origin.dot(dir) * dir;
+    let inside = radius * radius - nearest.length_squared();
+    if inside > 0.0 {
+        nearest - inside.sqrt() * dir
+    } else {
+        radius * nearest.normalize_or(DVec3::X)
+    }
 }
 
 /// The axis tip (`false`) or the angle arc's end (`true`) under `p`, with the overlay.
@@ -343,16 +380,8 @@ fn drag_axis(
             Rotation::from_axis_angle(axis, g.arc.angle + g.swept).ok()?,
         )
     } else {
-        // u: where the pointer ray meets the sphere of the tip (or comes nearest to it).
-        let radius = g.arc.tip.length();
-        let along = -origin.dot(dir);
-        let nearest = origin + along * dir;
-        let inside = radius * radius - nearest.length_squared();
-        let hit = if inside > 0.0 {
-            nearest - inside.sqrt() * dir
-        } else {
-            nearest
-        };
+        // u: where the pointer ray meets the sphere of the tip.
+        let hit = sphere_point(origin, dir, g.arc.tip.length());
         ("axis", Rotation::from_axis_angle(hit, g.arc.angle).ok()?)
     };
     Some(BodyTurn {
@@ -360,6 +389,16 @@ fn drag_axis(
         rotation,
         started: g.started,
     })
+}
+
+/// The tip of the probe v as a handle (`probe`), where it is on screen.
+fn probe_point(
+    desc: &SceneDesc,
+    camera: &OrbitCamera,
+    rect: egui::Rect,
+) -> Option<(String, egui::Pos2)> {
+    let p = on_screen(camera, rect, desc.probe?)?;
+    rect.contains(p).then(|| ("probe".to_owned(), p))
 }
 
 /// One frame of a ring drag: the angle the ring now asks for, if the pointer turned it.

@@ -14,9 +14,11 @@ mod euler;
 mod matrix;
 mod paste;
 mod quaternion;
+mod scene_edits;
 
 pub use copy::{CopyFormat, copy_formats};
 pub use euler::convention_choice_label;
+pub use scene_edits::{in_range, scene_edits};
 
 use egui::{Color32, RichText, TextStyle};
 use rotlab_core::Rotation;

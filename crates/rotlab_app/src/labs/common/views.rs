@@ -57,6 +57,32 @@ pub fn view(
     title: &str,
     title_color: Color32,
 ) -> Overlay {
+    view_of(ui, id_salt, rect, camera, desc, (title, title_color), false).0
+}
+
+/// [`view`] with the scene's handles (the body, the axis and angle, the probe, the rings when
+/// shown): what the user dragged this frame is in the [`scene::SceneOutput`].
+pub fn view_with_handles(
+    ui: &mut egui::Ui,
+    id_salt: &str,
+    rect: Rect,
+    camera: &mut OrbitCamera,
+    desc: &SceneDesc,
+    title: &str,
+    title_color: Color32,
+) -> (Overlay, Option<scene::SceneOutput>) {
+    view_of(ui, id_salt, rect, camera, desc, (title, title_color), true)
+}
+
+fn view_of(
+    ui: &mut egui::Ui,
+    id_salt: &str,
+    rect: Rect,
+    camera: &mut OrbitCamera,
+    desc: &SceneDesc,
+    (title, title_color): (&str, Color32),
+    handles: bool,
+) -> (Overlay, Option<scene::SceneOutput>) {
     let mut child = ui.new_child(
         egui::UiBuilder::new()
             .id_salt(id_salt)
@@ -69,7 +95,17 @@ pub fn view(
     let fit = (1.0 / rect.aspect_ratio().max(0.1)).max(1.0);
     let mut view_camera = camera.clone();
     view_camera.distance *= fit;
-    scene::show(&mut child, &mut view_camera, desc);
+    let output = if handles {
+        Some(scene::show_with_handles(
+            &mut child,
+            &mut view_camera,
+            desc,
+            None,
+        ))
+    } else {
+        scene::show(&mut child, &mut view_camera, desc);
+        None
+    };
     let overlay = Overlay::new(ui, rect, &view_camera);
     camera.yaw = view_camera.yaw;
     camera.pitch = view_camera.pitch;
@@ -81,7 +117,7 @@ pub fn view(
         egui::FontId::monospace(14.0),
         title_color,
     );
-    overlay
+    (overlay, output)
 }
 
 /// Paints over a 3D view with the view's own camera projection.

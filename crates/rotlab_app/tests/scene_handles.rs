@@ -38,14 +38,7 @@ fn ring_point(harness: &Harness<'_, RotlabApp>, i: usize, t: f64) -> Option<egui
 /// The target points are fixed in the world: the ring turns with the drag, so a point of the
 /// circle seen now at parameter t was at t + (the angle turned so far) before.
 fn drag_ring(harness: &mut Harness<'_, RotlabApp>, i: usize, sweep: f64) {
-    let id = format!("ring:{i}");
-    let (_, [x, y]) = harness
-        .state()
-        .handles()
-        .into_iter()
-        .find(|(h, _)| *h == id)
-        .expect("the ring has a handle");
-    let grab = egui::pos2(x, y);
+    let grab = common::handle(harness, &format!("ring:{i}"));
     let start_angle = angles(harness)[i];
     let t0 = (0..720)
         .map(|d| (f64::from(d) * 0.5).to_radians())
@@ -140,13 +133,7 @@ fn dragging_the_body_turns_it_with_the_arcball_as_one_undo_entry() {
     let mut harness = app("euler=xyz,30,20,40");
     let before = harness.state().state.world_from_body();
     // Start at the body's handle (a point of its ball that no ring covers) and drag right.
-    let (_, [x, y]) = harness
-        .state()
-        .handles()
-        .into_iter()
-        .find(|(id, _)| id == "body")
-        .expect("the body has a handle");
-    let start = egui::pos2(x, y);
+    let start = common::handle(&harness, "body");
     common::press(&mut harness, start);
     for k in 1..=6 {
         common::move_to(&mut harness, start + egui::vec2(10.0 * k as f32, 0.0));
@@ -228,13 +215,7 @@ fn keys_select_a_ring_and_the_arrows_turn_it() {
 
 /// Drags the handle `id` by `by` points in `steps` frames.
 fn drag_handle(harness: &mut Harness<'_, RotlabApp>, id: &str, by: egui::Vec2, steps: usize) {
-    let (_, [x, y]) = harness
-        .state()
-        .handles()
-        .into_iter()
-        .find(|(h, _)| h == id)
-        .unwrap_or_else(|| panic!("no {id} handle"));
-    let start = egui::pos2(x, y);
+    let start = common::handle(harness, id);
     common::press(harness, start);
     for k in 1..=steps {
         common::move_to(harness, start + by * (k as f32 / steps as f32));
@@ -273,15 +254,7 @@ fn the_axis_tip_turns_the_axis_and_the_arc_end_the_angle() {
 #[test]
 fn snapshots_of_a_hovered_ring_and_an_arcball_drag() {
     let mut harness = app("euler=xyz,30,20,40");
-    let handle = |harness: &Harness<'_, RotlabApp>, id: &str| {
-        let (_, [x, y]) = harness
-            .state()
-            .handles()
-            .into_iter()
-            .find(|(h, _)| h == id)
-            .unwrap_or_else(|| panic!("no {id} handle"));
-        egui::pos2(x, y)
-    };
+    let handle = common::handle;
     let ring = handle(&harness, "ring:1");
     common::move_to(&mut harness, ring);
     harness.snapshot("scene_ring_hovered");

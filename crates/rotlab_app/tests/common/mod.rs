@@ -56,6 +56,20 @@ pub fn rotation(harness: &Harness<'_, RotlabApp>) -> rotlab_core::Rotation {
     harness.state().state.world_from_body()
 }
 
+/// Where a press grabs the scene handle `id` (`ring:0`, `body`, …), as `rotlab.handles()` says.
+///
+/// # Panics
+/// When there is no such handle on screen.
+pub fn handle(harness: &Harness<'_, RotlabApp>, id: &str) -> egui::Pos2 {
+    let (_, [x, y]) = harness
+        .state()
+        .handles()
+        .into_iter()
+        .find(|(h, _)| h == id)
+        .unwrap_or_else(|| panic!("no {id} handle"));
+    egui::pos2(x, y)
+}
+
 /// Hovers at `p` and presses the primary button there, a frame each.
 pub fn press(harness: &mut Harness<'_, RotlabApp>, p: egui::Pos2) {
     harness.hover_at(p);

@@ -119,14 +119,25 @@ pub fn help_window(ctx: &egui::Context, open: &mut bool) {
         .resizable(false)
         .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
         .show(ctx, |ui| {
-            egui::Grid::new("shortcuts").num_columns(2).striped(true).show(ui, |ui| {
-                for shortcut in SHORTCUTS {
-                    ui.monospace(shortcut.keys);
-                    ui.label(shortcut.what);
-                    ui.end_row();
-                }
-            });
-            ui.label("Touch: one finger orbits the scene, two fingers pinch to zoom, double-tap resets the view.");
+            egui::Grid::new("shortcuts")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for shortcut in SHORTCUTS {
+                        ui.monospace(shortcut.keys);
+                        ui.label(shortcut.what);
+                        ui.end_row();
+                    }
+                });
+            ui.label(
+                "Mouse: drag a ring to turn its angle (hold Ctrl for 5° steps), the body to turn \
+                 it (arcball), the tip of u to move the axis, the end of the θ arc to change the \
+                 angle; drag empty space, or anything with Shift held, to orbit.",
+            );
+            ui.label(
+                "Touch: one finger on a handle turns it, elsewhere it orbits the scene; two \
+                 fingers pinch to zoom; double-tap resets the view.",
+            );
         });
 }
 

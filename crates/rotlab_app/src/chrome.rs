@@ -157,9 +157,9 @@ pub fn apply_style(ctx: &egui::Context, lecture: bool, dark: bool) {
     }
     let contrast = if lecture {
         Some(if dark {
-            egui::Color32::WHITE
+            crate::palette::LECTURE_TEXT_ON_DARK
         } else {
-            egui::Color32::BLACK
+            crate::palette::LECTURE_TEXT_ON_LIGHT
         })
     } else {
         None

@@ -82,6 +82,36 @@ pub const LAB_PATHS: [Color32; 4] = [
     Color32::from_rgb(160, 230, 120),
 ];
 
+/// The labs' neutral tones, by what they mark (all on the dark scene and chart backgrounds).
+/// A view's title and a chart's title.
+pub const LAB_TITLE: Color32 = Color32::from_gray(220);
+/// The Euler lab's title, a little brighter over its busier view.
+pub const LAB_TITLE_BRIGHT: Color32 = Color32::from_gray(230);
+/// A caption or a chart's cursor line.
+pub const LAB_CAPTION: Color32 = Color32::from_gray(200);
+/// A path drawn for comparison (slerp under the other methods, piecewise slerp under the spline).
+pub const LAB_REFERENCE: Color32 = Color32::from_gray(150);
+/// The start and end points of a path, and the keyframes.
+pub const LAB_MARK: Color32 = Color32::WHITE;
+/// The outline of a marked point.
+pub const LAB_MARK_OUTLINE: Color32 = Color32::BLACK;
+/// A chart's background, axes, and secondary text.
+pub const CHART_FILL: Color32 = Color32::from_gray(22);
+pub const CHART_AXIS: Color32 = Color32::from_gray(110);
+pub const CHART_TEXT: Color32 = Color32::from_gray(170);
+/// The 2D lab's grid, axes, labels, unit circle and the identity's marker.
+pub const PLANE_GRID: Color32 = Color32::from_gray(50);
+pub const PLANE_AXIS: Color32 = Color32::from_gray(140);
+pub const PLANE_LABEL: Color32 = Color32::from_gray(180);
+pub const PLANE_CIRCLE: Color32 = Color32::from_gray(120);
+pub const PLANE_IDENTITY: Color32 = Color32::from_gray(90);
+
+// The panel in lecture mode: text at full contrast.
+
+/// Lecture mode's text on the dark theme, and on the light one.
+pub const LECTURE_TEXT_ON_DARK: Color32 = Color32::WHITE;
+pub const LECTURE_TEXT_ON_LIGHT: Color32 = Color32::BLACK;
+
 // Conversions.
 
 /// sRGB components (0..1) of a hex colour `0xRRGGBB`.

@@ -117,7 +117,7 @@ impl ApplyLab {
             camera,
             &desc,
             "v (cyan) and T(v) (orange): drag the tip of v",
-            egui::Color32::from_gray(220),
+            crate::palette::LAB_TITLE,
         );
         if let Some(output) = output {
             if let Some(v) = output.probe {

@@ -1,10 +1,10 @@
 //! `lab=compose`: order matters. S∘T ("first T, then S") beside T∘S, with their matrices and
 //! quaternions, the inverse (S∘T)⁻¹ = T⁻¹∘S⁻¹, and both orders played step by step.
 
-use egui::Color32;
 use rotlab_core::{Axis, DVec3, Rotation};
 
 use super::common::{self, COLORS, MARKED_POINT, Player};
+use crate::palette;
 use crate::scene::{OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
@@ -136,8 +136,8 @@ impl ComposeLab {
                 .collect();
             overlay.path(&path[..=SAMPLES], COLORS[2], 2.0);
             overlay.path(&path[SAMPLES..], COLORS[3], 2.0);
-            overlay.dot(path[0], 4.0, Color32::WHITE);
-            overlay.dot(path[SAMPLES], 4.0, Color32::WHITE);
+            overlay.dot(path[0], 4.0, palette::LAB_MARK);
+            overlay.dot(path[SAMPLES], 4.0, palette::LAB_MARK);
             overlay.dot(now.apply(MARKED_POINT), 5.0, color);
             let (a, b) = if title.starts_with("S∘T") {
                 ("T", "S")

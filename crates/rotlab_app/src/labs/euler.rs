@@ -9,6 +9,7 @@ use egui::Color32;
 use rotlab_core::{Axis, EulerConvention, Rotation};
 
 use super::common::{self, Player};
+use crate::palette;
 use crate::scene::{ANGLE_COLORS, OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
@@ -207,7 +208,7 @@ impl EulerLab {
                 camera,
                 &desc,
                 &title,
-                Color32::from_gray(230),
+                palette::LAB_TITLE_BRIGHT,
             );
             // The axis of the step now playing: a body axis (moved by the earlier steps) on the
             // left, a fixed world axis on the right.

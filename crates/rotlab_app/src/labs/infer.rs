@@ -5,11 +5,11 @@
 //! The notes pose the problem (§1: "infer the rotation that took the former to the latter") but do
 //! not solve it; the solution (the core's `align_vectors`) is rotlab's.
 
-use egui::Color32;
 use rotlab_core::align::{Alignment, VectorPair, align_vectors};
 use rotlab_core::{DVec3, EulerConvention, Rotation, SplitMix64};
 
 use super::common::{self, COLORS, vec_text};
+use crate::palette;
 use crate::scene::{OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
@@ -195,15 +195,7 @@ impl InferLab {
             (Some(_), 1) => format!("R(φ = {:.1}°): one member of the family", self.phi),
             (Some(f), _) => format!("best rotation, rms residual {:.2e}", f.rms),
         };
-        let overlay = common::view(
-            ui,
-            "infer",
-            rect,
-            camera,
-            &desc,
-            &title,
-            Color32::from_gray(220),
-        );
+        let overlay = common::view(ui, "infer", rect, camera, &desc, &title, palette::LAB_TITLE);
         for (i, p) in pairs.iter().enumerate() {
             let color = COLORS[i];
             overlay.arrow(
@@ -215,13 +207,13 @@ impl InferLab {
             );
             overlay.arrow(DVec3::ZERO, p.after, color, 2.5, &format!("a{}", i + 1));
             if let Some(r) = shown {
-                overlay.dot(r.apply(p.before), 4.0, Color32::WHITE);
+                overlay.dot(r.apply(p.before), 4.0, palette::LAB_MARK);
             }
         }
         overlay.caption(
             0,
             "faint: before b_i, bright: after a_i, white dots: R b_i",
-            Color32::from_gray(200),
+            palette::LAB_CAPTION,
         );
     }
 }

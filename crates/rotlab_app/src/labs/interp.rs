@@ -10,6 +10,7 @@ use rotlab_core::interp::{self, Arc};
 use rotlab_core::{DMat3, DVec3, EulerConvention, Rotation, matrix_check, nearest_rotation};
 
 use super::common::{self, COLORS, MARKED_POINT, Player};
+use crate::palette;
 use crate::scene::{OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
@@ -280,12 +281,12 @@ impl InterpLab {
                 method.color(),
             );
             if method != Method::Slerp {
-                overlay.path(&slerp_path, Color32::from_gray(150), 1.0);
+                overlay.path(&slerp_path, palette::LAB_REFERENCE, 1.0);
             }
             let path = self.path(method, conv);
             overlay.path(&path, method.color(), 2.5);
-            overlay.dot(path[0], 4.0, Color32::WHITE);
-            overlay.dot(path[SAMPLES], 4.0, Color32::WHITE);
+            overlay.dot(path[0], 4.0, palette::LAB_MARK);
+            overlay.dot(path[SAMPLES], 4.0, palette::LAB_MARK);
             overlay.dot(s.matrix * MARKED_POINT, 5.0, method.color());
             if method == Method::MatrixLerp {
                 let check = matrix_check(s.matrix);

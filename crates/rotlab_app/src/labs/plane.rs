@@ -6,6 +6,7 @@ use egui::{Color32, Pos2, Stroke, Vec2};
 use rotlab_core::{Axis, DVec2, DVec3, Rotation, Rotation2};
 
 use super::common::{self, COLORS, Player};
+use crate::palette;
 
 /// The plane lab's state.
 #[derive(Debug)]
@@ -146,7 +147,7 @@ impl PlaneLab {
         let unit = rect.width().min(rect.height()) * 0.36;
         let to_screen =
             |p: DVec2| Pos2::new(center.x + p.x as f32 * unit, center.y - p.y as f32 * unit);
-        let grid = Stroke::new(1.0, Color32::from_gray(50));
+        let grid = Stroke::new(1.0, palette::PLANE_GRID);
         for k in -4..=4 {
             let s = f64::from(k) * 0.25;
             painter.line_segment(
@@ -164,7 +165,7 @@ impl PlaneLab {
                 grid,
             );
         }
-        let axis = Stroke::new(1.5, Color32::from_gray(140));
+        let axis = Stroke::new(1.5, palette::PLANE_AXIS);
         painter.line_segment(
             [
                 to_screen(DVec2::new(-1.3, 0.0)),
@@ -180,7 +181,7 @@ impl PlaneLab {
             axis,
         );
         let font = egui::FontId::proportional(15.0);
-        let grey = Color32::from_gray(180);
+        let grey = palette::PLANE_LABEL;
         painter.text(
             to_screen(DVec2::new(1.12, 0.03)),
             egui::Align2::LEFT_BOTTOM,
@@ -195,7 +196,7 @@ impl PlaneLab {
             font.clone(),
             grey,
         );
-        painter.circle_stroke(center, unit, Stroke::new(1.5, Color32::from_gray(120)));
+        painter.circle_stroke(center, unit, Stroke::new(1.5, palette::PLANE_CIRCLE));
 
         let theta = self.theta();
         let phi = self.phi();
@@ -214,7 +215,7 @@ impl PlaneLab {
 
         // The shape before (faint) and after M_θ.
         for (r, color) in [
-            (Rotation2::IDENTITY, Color32::from_gray(90)),
+            (Rotation2::IDENTITY, palette::PLANE_IDENTITY),
             (theta, COLORS[0].gamma_multiply(0.8)),
         ] {
             let points: Vec<Pos2> = SHAPE
@@ -246,7 +247,7 @@ impl PlaneLab {
             let (a, b) = r.complex();
             let p = to_screen(DVec2::new(a, b));
             painter.circle_filled(p, 6.0, color);
-            painter.circle_stroke(p, 6.0, Stroke::new(1.0, Color32::BLACK));
+            painter.circle_stroke(p, 6.0, Stroke::new(1.0, palette::LAB_MARK_OUTLINE));
             painter.text(
                 p + Vec2::new(9.0, 0.0),
                 egui::Align2::LEFT_CENTER,
@@ -263,7 +264,7 @@ impl PlaneLab {
                 self.player.t, self.phi
             ),
             font,
-            Color32::from_gray(220),
+            palette::LAB_TITLE,
         );
     }
 }

@@ -3,11 +3,11 @@
 //!
 //! Not from the notes: their abstract names splines ("not finished yet"); squad is rotlab's.
 
-use egui::Color32;
 use rotlab_core::interp::{self, Spline};
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
 use super::common::{self, COLORS, MARKED_POINT, Player};
+use crate::palette;
 use crate::scene::{OrbitCamera, SceneDesc};
 use crate::state::{AppState, Edit};
 
@@ -237,7 +237,7 @@ impl SplineLab {
         let overlay = common::view(ui, "spline", rect, camera, &desc, &title, COLORS[0]);
         overlay.path(
             &self.path(|t| self.piecewise_slerp(t)),
-            Color32::from_gray(150),
+            palette::LAB_REFERENCE,
             1.0,
         );
         overlay.path(&self.path(|t| spline.sample(t)), COLORS[0], 2.5);
@@ -246,7 +246,7 @@ impl SplineLab {
             let color = if k == self.selected {
                 COLORS[1]
             } else {
-                Color32::WHITE
+                palette::LAB_MARK
             };
             overlay.dot(p, 4.5, color);
             overlay.label(p, &format!("key {k}"), color);
@@ -255,7 +255,7 @@ impl SplineLab {
         overlay.caption(
             1,
             "yellow: squad spline (C1), grey: piecewise slerp",
-            Color32::from_gray(220),
+            palette::LAB_TITLE,
         );
         overlay.caption(
             0,

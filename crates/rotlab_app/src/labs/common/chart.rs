@@ -1,5 +1,6 @@
 //! A small line chart on egui's painter (`egui_plot` has no release for egui 0.37 here).
 
+use crate::palette;
 use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 
 /// One curve of a chart: name, colour, points (x, y).
@@ -16,7 +17,7 @@ pub fn chart(
     cursor: f64,
 ) {
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 4.0, Color32::from_gray(22));
+    painter.rect_filled(rect, 4.0, palette::CHART_FILL);
     let plot = Rect::from_min_max(
         rect.min + Vec2::new(48.0, 24.0),
         rect.max - Vec2::new(12.0, 22.0),
@@ -37,17 +38,17 @@ pub fn chart(
             plot.max.y - v.clamp(0.0, 1.0) * plot.height(),
         )
     };
-    let axis = Stroke::new(1.0, Color32::from_gray(110));
+    let axis = Stroke::new(1.0, palette::CHART_AXIS);
     painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
     painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
     let small = egui::FontId::proportional(12.0);
-    let grey = Color32::from_gray(170);
+    let grey = palette::CHART_TEXT;
     painter.text(
         rect.min + Vec2::new(8.0, 4.0),
         egui::Align2::LEFT_TOP,
         title,
         egui::FontId::proportional(13.0),
-        Color32::from_gray(220),
+        palette::LAB_TITLE,
     );
     for k in 0..=2 {
         let y = y_max * f64::from(k) / 2.0;
@@ -86,6 +87,6 @@ pub fn chart(
     let c = to_screen(cursor, 0.0).x;
     painter.line_segment(
         [Pos2::new(c, plot.min.y), Pos2::new(c, plot.max.y)],
-        Stroke::new(1.0, Color32::from_gray(200)),
+        Stroke::new(1.0, palette::LAB_CAPTION),
     );
 }

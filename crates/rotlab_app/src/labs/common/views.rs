@@ -4,6 +4,7 @@
 use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 use rotlab_core::DVec3;
 
+use crate::palette;
 use crate::scene::{self, OrbitCamera, SceneDesc};
 
 /// `n` equal columns of `rect` with a gap.
@@ -175,7 +176,7 @@ impl Overlay {
         if let Some(s) = self.project(p) {
             self.painter.circle_filled(s, radius, color);
             self.painter
-                .circle_stroke(s, radius, Stroke::new(1.0, Color32::BLACK));
+                .circle_stroke(s, radius, Stroke::new(1.0, palette::LAB_MARK_OUTLINE));
         }
     }
 

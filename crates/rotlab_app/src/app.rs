@@ -115,8 +115,9 @@ impl RotlabApp {
     }
 
     /// `rotlab.handles()`: for every handle visible now, its id (`ring:0`, `ring:1`, `ring:2`:
-    /// the rings of the convention's first, second and third angle; `body`) and a point on it in
-    /// CSS pixels from the page's top-left where a press grabs it.
+    /// the rings of the convention's first, second and third angle; `body`; `axis`, the tip of
+    /// u; `angle`, the end of the θ arc; `probe`, the tip of v in the apply lab) and a point on it
+    /// in CSS pixels from the page's top-left where a press grabs it, sorted by id.
     #[must_use]
     pub fn handles(&self) -> Vec<(String, [f32; 2])> {
         let zoom = self.ctx.zoom_factor();

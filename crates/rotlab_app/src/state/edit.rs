@@ -115,15 +115,9 @@ impl Edits {
         self.0.push(edit);
     }
 
-    /// Adds an edit, if there is one.
+    /// Adds edits (none, one or several: an `Option` or a `Vec`) after the ones already made.
     pub fn extend(&mut self, edit: impl IntoIterator<Item = Edit>) {
         self.0.extend(edit);
-    }
-
-    /// Whether nothing was edited.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
     }
 
     /// The edits in the order they were made, emptying the queue.

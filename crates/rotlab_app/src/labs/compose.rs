@@ -93,7 +93,7 @@ impl ComposeLab {
             "angle between S∘T and T∘S = {:.6}°",
             st.angle_to(&ts).to_degrees()
         ));
-        common::number(ui, "‖S∘T − T∘S‖∞", common::quat_distance(&st, &ts));
+        common::number(ui, "‖S∘T − T∘S‖∞", st.max_abs_diff(&ts));
         ui.separator();
 
         ui.strong("The inverse undoes the last step first");
@@ -103,11 +103,7 @@ impl ComposeLab {
         let wrong = self.s.inverse() * self.t.inverse();
         ui.monospace(format!("(S∘T)⁻¹  = {}", common::quat_text(&inverse, 6)));
         ui.monospace(format!("T⁻¹∘S⁻¹ = {}", common::quat_text(&right, 6)));
-        common::number(
-            ui,
-            "‖(S∘T)⁻¹ − T⁻¹∘S⁻¹‖∞",
-            common::quat_distance(&inverse, &right),
-        );
+        common::number(ui, "‖(S∘T)⁻¹ − T⁻¹∘S⁻¹‖∞", inverse.max_abs_diff(&right));
         ui.monospace(format!(
             "S⁻¹∘T⁻¹ is {:.4}° away from (S∘T)⁻¹",
             inverse.angle_to(&wrong).to_degrees()

@@ -153,12 +153,12 @@ impl EulerLab {
         common::number(
             ui,
             "‖intrinsic end − from_euler‖∞",
-            common::quat_distance(&end_i, &target),
+            end_i.max_abs_diff(&target),
         );
         common::number(
             ui,
             "‖extrinsic end − from_euler‖∞",
-            common::quat_distance(&end_e, &target),
+            end_e.max_abs_diff(&target),
         );
         let time = self.player.t;
         ui.monospace(format!(

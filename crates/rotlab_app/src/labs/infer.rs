@@ -133,7 +133,7 @@ impl InferLab {
                 common::number(
                     ui,
                     "error vs truth (quaternion)",
-                    common::quat_distance(&fit.rotation, &self.truth),
+                    fit.rotation.max_abs_diff(&self.truth),
                 );
                 ui.monospace(format!(
                     "angle to truth = {:.6}°",

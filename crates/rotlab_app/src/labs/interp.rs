@@ -219,22 +219,14 @@ impl InterpLab {
         let (tr, short, long) = self.halves();
         ui.monospace("T = B∘A⁻¹ takes A to B; its square root S (S∘S = T) gives slerp(½) = S∘A.");
         ui.monospace(format!("S  = {}", common::quat_text(&short, 6)));
-        common::number(
-            ui,
-            "‖S∘S − T‖∞",
-            common::quat_distance(&(short * short), &tr),
-        );
+        common::number(ui, "‖S∘S − T‖∞", (short * short).max_abs_diff(&tr));
         common::number(
             ui,
             "‖slerp(½) − S∘A‖∞",
-            common::quat_distance(&interp::slerp(&self.a, &self.b, 0.5), &(short * self.a)),
+            interp::slerp(&self.a, &self.b, 0.5).max_abs_diff(&(short * self.a)),
         );
         ui.monospace(format!("S' = {}", common::quat_text(&long, 6)));
-        common::number(
-            ui,
-            "‖S'∘S' − T‖∞",
-            common::quat_distance(&(long * long), &tr),
-        );
+        common::number(ui, "‖S'∘S' − T‖∞", (long * long).max_abs_diff(&tr));
         ui.label(format!(
             "T turns {:.3}°; S turns {:.3}° (short arc), S' turns {:.3}° the other way (long arc).",
             tr.to_axis_angle().1.to_degrees(),

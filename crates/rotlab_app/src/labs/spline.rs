@@ -189,7 +189,7 @@ impl SplineLab {
             .keys
             .iter()
             .enumerate()
-            .map(|(k, key)| common::quat_distance(&spline.sample(k as f64), key))
+            .map(|(k, key)| spline.sample(k as f64).max_abs_diff(key))
             .fold(0.0, f64::max);
         common::number(ui, "max over k of ‖spline(k) − key k‖∞", through);
         let sample = |t: f64| spline.sample(t);

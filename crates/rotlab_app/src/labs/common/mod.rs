@@ -32,9 +32,3 @@ pub fn from_degrees(conv: EulerConvention, degrees: [f64; 3]) -> Rotation {
 pub fn to_degrees(r: &Rotation, conv: EulerConvention) -> [f64; 3] {
     r.to_euler(conv).angles.map(f64::to_degrees)
 }
-
-/// The largest componentwise difference of two rotations' quaternions, after matching signs.
-#[must_use]
-pub fn quat_distance(a: &Rotation, b: &Rotation) -> f64 {
-    a.max_abs_diff(b)
-}

@@ -363,11 +363,31 @@ fn test() -> Result {
         "-D",
         "warnings",
     ])?;
-    // Broken intra-doc links and malformed doc comments fail like lints do.
+    // Broken intra-doc links and malformed doc comments fail like lints do. The web crates are
+    // documented for wasm32 and xtask for the host, right after their clippy passes: rustdoc then
+    // reuses the dependencies' metadata those passes built (a host doc of the whole workspace
+    // checked eframe and wgpu once more, 2 min 40 s cold) and also sees the web-only code.
+    let doc_env = [("RUSTDOCFLAGS", "-D warnings")];
     run_with_env(
         &cargo_program(),
-        &["doc", "--no-deps", "--workspace"],
-        &[("RUSTDOCFLAGS", "-D warnings")],
+        &[
+            "doc",
+            "--no-deps",
+            "-p",
+            "rotlab_app",
+            "-p",
+            "rotlab_core",
+            "-p",
+            "hello",
+            "--target",
+            WASM_TARGET,
+        ],
+        &doc_env,
+    )?;
+    run_with_env(
+        &cargo_program(),
+        &["doc", "--no-deps", "-p", "xtask"],
+        &doc_env,
     )?;
     // xtask's own unit tests (the dev server, the compression, the toolchain check) without the
     // bindgen feature: no debug build of wasm-bindgen, about 10 s cold.

@@ -111,7 +111,7 @@ impl AddressBar {
     /// Called every frame with the state's fragment: a fragment already handled (and not changed
     /// since by a `hashchange`) is not compared with the address bar again, which would cost a
     /// call into the browser per frame. JS listeners hear of every change at once; the address
-    /// bar is written at most every [`ADDRESS_BAR_INTERVAL_S`], and the last fragment of a burst
+    /// bar is written at most every `ADDRESS_BAR_INTERVAL_S`, and the last fragment of a burst
     /// is always written (a repaint is asked for when it is due).
     pub fn sync(&mut self, ctx: &egui::Context, fragment: &str) {
         if self.synced != fragment {

@@ -25,10 +25,12 @@ test('lab=notes opens and draws its page and views', async () => {
 test('notation=notes is kept in the URL; a wrong notation is refused', async () => {
   const { page, errors } = await open(browser, { fragment: 'axis=0,0,1&angle=90&notation=notes' });
   await page.waitForFunction(() => window.location.hash.includes('notation=notes'));
+  assert.equal(await page.evaluate(() => window.rotlab.state().notation), 'notes');
   const err = await page.evaluate(() => window.rotlab.set('notation=greek'));
   assert.equal(err, "notation: expected notes or rotlab, got 'greek'");
   assert.equal(await page.evaluate(() => window.rotlab.set('notation=rotlab')), null);
   await page.waitForFunction(() => !window.location.hash.includes('notation='));
+  assert.equal(await page.evaluate(() => window.rotlab.state().notation), 'rotlab');
   assert.deepEqual(errors, []);
 });
 

@@ -269,6 +269,7 @@ impl RotlabApp {
                     show_ghost: self.state.shows(Part::Ghost),
                     frame: snapshot.worlds.frame,
                     reading: snapshot.worlds.reading,
+                    notes_notation: self.state.notation() == crate::state::Notation::Notes,
                     ..SceneDesc::new(self.state.world_from_body(), snapshot.convention)
                 };
                 let output =

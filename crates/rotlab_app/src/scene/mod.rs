@@ -93,6 +93,9 @@ pub struct SceneDesc {
     pub frame: Frame,
     /// Active: the body turns. Passive: the body (the vector) stays and the frame axes turn.
     pub reading: Reading,
+    /// Label the rotation angle in the notes' notation: 2α in radians (the quaternion's
+    /// half-angle is the notes' α), instead of rotlab's θ in degrees (`&notation=notes`).
+    pub notes_notation: bool,
 }
 
 impl SceneDesc {
@@ -115,6 +118,7 @@ impl SceneDesc {
             grab_body: true,
             frame: Frame::Ros,
             reading: Reading::Active,
+            notes_notation: false,
         }
     }
 }
@@ -313,13 +317,14 @@ fn same_desc(a: &SceneDesc, b: &SceneDesc) -> bool {
             grab_body: _,
             frame,
             reading,
+            notes_notation,
         } = d;
         let q = world_from_body.quat();
         (
             [q.w, q.x, q.y, q.z, *a0, *a1, *a2, *gimbal_margin].map(f64::to_bits),
             probe.map(|v| v.to_array().map(f64::to_bits)),
             *convention,
-            [*show_gimbal, *show_axis_angle, *show_ghost],
+            [*show_gimbal, *show_axis_angle, *show_ghost, *notes_notation],
             (*frame, *reading),
         )
     };

@@ -42,6 +42,7 @@ struct ApiState<'a> {
     frame: &'static str,
     reading: &'static str,
     quat_convention: &'static str,
+    notation: &'static str,
 }
 
 /// The parts of the page shown (`&panel=`, `&axisangle=`, `&ghost=`).
@@ -117,6 +118,7 @@ pub fn state_json(state: &AppState, snapshot: &Snapshot, around: Surroundings<'_
         frame: state.worlds().frame.key(),
         reading: state.worlds().reading.key(),
         quat_convention: state.worlds().quat.key(),
+        notation: state.notation().name(),
     };
     // Plain structs of numbers, strings and booleans: serialising them cannot fail.
     serde_json::to_string(&api).unwrap_or_default()
@@ -219,12 +221,14 @@ mod tests {
             "frame",
             "reading",
             "quat_convention",
+            "notation",
         ];
         want.sort_unstable();
         let mut keys = keys;
         keys.sort_unstable();
         assert_eq!(keys, want);
         assert_eq!(v["euler"]["seq"], "xyz");
+        assert_eq!(v["notation"], "rotlab");
         assert_eq!(v["euler"]["degrees"][0], 30.0);
         assert_eq!(v["lab"], "2d");
         assert_eq!(v["embed"], serde_json::Value::Null);

@@ -341,6 +341,24 @@ mod tests {
         assert_eq!(body(&passive.0), Some(Mat3::IDENTITY));
         let turned = f32v(d.world_from_body.apply(DVec3::X)).normalize();
         assert!(label(&passive.1, "x' frame").is_some_and(|x| x.distance(turned) < 1e-5));
+        // The angle's label says that it is the frame that turns by θ.
+        let theta = d.world_from_body.to_axis_angle().1;
+        let frame_label = format!("θ = {:.0}° (frame)", theta.to_degrees());
+        assert!(label(&passive.1, &frame_label).is_some());
+    }
+
+    #[test]
+    fn the_angle_label_follows_the_notation() {
+        let mut d = desc([20.0, 30.0, 40.0]);
+        let theta = d.world_from_body.to_axis_angle().1;
+        let has = |labels: &[Label], text: &str| labels.iter().any(|l| l.text == text);
+        let rotlab = build(&d, None, Look::default()).1;
+        assert!(has(&rotlab, &format!("θ = {:.0}°", theta.to_degrees())));
+        // The notes' notation (notes §quaternions: q = cos α + u sin α turns by 2α), in radians.
+        d.notes_notation = true;
+        let notes = build(&d, None, Look::default()).1;
+        assert!(has(&notes, &format!("2α = {theta:.3}")));
+        assert!(!notes.iter().any(|l| l.text.starts_with('θ')));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! of its angle, and the probe v with its image T(v).
 
 use glam::Vec3;
+use rotlab_core::conventions::Reading;
 use rotlab_core::{DVec3, Rotation};
 
 use super::parts::{Label, f32v};
@@ -122,7 +123,7 @@ pub(super) fn push_axis_angle(
     let middle = points[points.len() / 2];
     labels.push(Label {
         world: c + (middle - c) * 1.45,
-        text: format!("θ = {:.0}°", angle.to_degrees()),
+        text: angle_label(angle, desc.notes_notation, desc.reading == Reading::Passive),
         color: ROTATION_AXIS_HEX,
     });
 }
@@ -181,5 +182,20 @@ fn push_dotted(mesh: &mut Mesh, path: &[Vec3], radius: f32, color: [f32; 4]) {
     }
     if run.len() > 1 {
         mesh.tube(&run, radius, color, false);
+    }
+}
+
+/// The label of the rotation angle's arc: rotlab's θ in degrees, or the notes' 2α in radians;
+/// in the passive reading it is the frame that turns by it.
+fn angle_label(angle: f64, notes: bool, passive: bool) -> String {
+    let value = if notes {
+        format!("2α = {angle:.3}")
+    } else {
+        format!("θ = {:.0}°", angle.to_degrees())
+    };
+    if passive {
+        format!("{value} (frame)")
+    } else {
+        value
     }
 }

@@ -47,8 +47,8 @@ pub struct PanelState {
     /// The notation of the last frame; a change of notation sets the unit (the notes: radians).
     notation: Notation,
     paste: paste::PasteState,
-    /// The world view writes quaternions scalar last (x, y, z, w).
-    world_scalar_last: bool,
+    /// Quaternions shown scalar last (x, y, z, w) in the quaternion and world views.
+    scalar_last: bool,
     /// The "copy as" target copied last, and when (seconds of egui time): "Copied" beside it.
     copied: Option<(&'static str, f64)>,
     /// One notice per view, shown while the rotation is still the one it is about.

@@ -22,16 +22,33 @@ pub(super) fn show(
     snapshot: &Snapshot,
     panel: &mut PanelState,
 ) -> Option<Edit> {
-    caption(
-        ui,
-        "q = w + xi + yj + zk, scalar first (w, x, y, z). Any nonzero numbers: they are \
-         normalised to |q| = 1.",
-    );
+    // One line: what q is, and the order it is shown in (scalar last as ROS messages, Unity,
+    // SciPy's as_quat() and Eigen's coeffs() store it).
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("q = w + xi + yj + zk, shown").weak());
+        ui.selectable_value(&mut panel.scalar_last, false, "w x y z")
+            .on_hover_text(
+                "scalar first: Eigen's constructor, MATLAB, Blender, the notes. Any nonzero \
+                 numbers typed are normalised to |q| = 1.",
+            );
+        ui.selectable_value(&mut panel.scalar_last, true, "x y z w")
+            .on_hover_text(
+                "scalar last: ROS messages, Unity, SciPy's as_quat(), Eigen's coeffs(). Any \
+                 nonzero numbers typed are normalised to |q| = 1.",
+            );
+    });
+    // The rows in the order chosen; each row edits its own component (w is index 0).
+    let order: [usize; 4] = if panel.scalar_last {
+        [1, 2, 3, 0]
+    } else {
+        [0, 1, 2, 3]
+    };
     let shown = panel.quaternion.map_or(snapshot.quaternion, |h| h.values);
     let mut typed = None;
     let mut active = false;
     let mut changed_by = None;
-    rows(ui, 4, egui::vec2(8.0, 4.0), |ui, i| {
+    rows(ui, 4, egui::vec2(8.0, 4.0), |ui, row| {
+        let i = order[row];
         let label = label_cell(ui, RichText::new(FIELD_NAMES[i]).monospace().strong());
         let mut v = shown[i];
         ui.spacing_mut().interact_size.x = 130.0;

@@ -66,8 +66,8 @@ pub(super) fn show_worlds(
             .on_hover_text(QuatProduct::Hamilton.describe());
         ui.selectable_value(&mut product, QuatProduct::Jpl, "JPL")
             .on_hover_text(QuatProduct::Jpl.describe());
-        ui.selectable_value(&mut panel.world_scalar_last, false, "scalar first");
-        ui.selectable_value(&mut panel.world_scalar_last, true, "scalar last");
+        ui.selectable_value(&mut panel.scalar_last, false, "scalar first");
+        ui.selectable_value(&mut panel.scalar_last, true, "scalar last");
     });
     if reading != worlds.reading {
         edit = Some(Edit::Reading(reading));
@@ -89,14 +89,7 @@ pub(super) fn show_worlds(
         },
     );
 
-    show_numbers(
-        ui,
-        rotation,
-        frame,
-        reading,
-        product,
-        panel.world_scalar_last,
-    );
+    show_numbers(ui, rotation, frame, reading, product, panel.scalar_last);
     edit
 }
 

@@ -367,6 +367,37 @@ fn panel_quaternion_fields_normalise_with_a_notice() {
     assert!(shows(&harness, "zero quaternion has no direction"));
 }
 
+/// Scalar first or last (issue 20: "scalar first/last in every view"): the quaternion view's order
+/// switch puts w last, each field still edits its own component, and the world view follows.
+#[test]
+fn panel_quaternion_order_scalar_last() {
+    let mut harness = app_with(Some("axis=0,0,1&angle=90"));
+    let top = |h: &Harness<'_, RotlabApp>, name: &str| {
+        h.get_by_role_and_label(Role::SpinButton, name).rect().top()
+    };
+    assert!(
+        top(&harness, "w") < top(&harness, "x"),
+        "scalar first by default"
+    );
+    // The quaternion view's switch (the paste box further down has one of its own).
+    harness
+        .query_all_by_role_and_label(Role::Button, "x y z w")
+        .next()
+        .expect("the order switch")
+        .click();
+    harness.run();
+    assert!(top(&harness, "z") < top(&harness, "w"), "w is shown last");
+    assert!(top(&harness, "x") < top(&harness, "y"));
+    // The field labelled w still edits the scalar part: w = 0 is a half turn about z.
+    harness
+        .get_by_role_and_label(Role::SpinButton, "w")
+        .set_value_accesskit(0.0);
+    harness.run();
+    let q = wxyz(&harness);
+    close(q[0], 0.0, 1e-15, "w");
+    close(q[3], 1.0, 1e-15, "z");
+}
+
 #[test]
 fn panel_polar_form_shows_half_angle() {
     let harness = app_with(Some("axis=0,0,1&angle=90"));
@@ -458,7 +489,12 @@ fn panel_paste_box_reads_what_the_core_parses() {
     let mut harness = app();
     let s = "0.7071067811865476";
     // Scalar last: (x, y, z, w) = (0, 0, s, s) is a quarter turn about z.
-    harness.get_by_label("x y z w").click_accesskit();
+    // The paste box's own order switch (the quaternion view above has one too).
+    harness
+        .query_all_by_label("x y z w")
+        .last()
+        .expect("the paste box's order switch")
+        .click_accesskit();
     harness.run();
     harness
         .get_by_label("paste box")

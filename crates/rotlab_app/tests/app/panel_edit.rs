@@ -484,6 +484,28 @@ fn panel_axis_angle_and_rotation_vector_edit() {
     close(field(&harness, "angle"), 180.0, 1e-9, "angle follows");
 }
 
+/// Issue 20 item 7: "Enter applies". A real key press in the focused box, not the button.
+#[test]
+fn panel_paste_box_enter_applies() {
+    let mut harness = app();
+    let s = "0.7071067811865476";
+    harness.get_by_label("paste box").focus();
+    harness.run();
+    harness
+        .get_by_label("paste box")
+        .type_text(&format!("{s} 0 0 {s}"));
+    harness.run();
+    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0], "typing alone applies nothing");
+    harness.key_press(egui::Key::Enter);
+    harness.run();
+    let q = wxyz(&harness);
+    close(q[0], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "w");
+    close(q[3], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "z");
+    // Enter was the apply, not a new line in the box.
+    let text = harness.get_by_label("paste box").value().unwrap_or_default();
+    assert!(text.starts_with(s) && !text.contains('\n'), "{text:?}");
+}
+
 #[test]
 fn panel_paste_box_reads_what_the_core_parses() {
     let mut harness = app();

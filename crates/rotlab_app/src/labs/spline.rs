@@ -4,6 +4,7 @@
 //! Not from the notes: their abstract names splines ("not finished yet"); squad is rotlab's.
 
 use rotlab_core::interp::{self, Spline};
+use rotlab_core::space::{AngularVelocity, angular_velocities};
 use rotlab_core::{DVec3, EulerConvention, Rotation};
 
 use super::common::{self, COLORS, MARKED_POINT, Player};
@@ -15,6 +16,8 @@ use crate::state::{AppState, Edit};
 const SAMPLES_PER_SEGMENT: usize = 48;
 /// Time step (in keyframes) for the one-sided angular velocities at a keyframe.
 const VELOCITY_STEP: f64 = 1e-4;
+/// Length of the ω(t) arrow per radian per keyframe.
+const OMEGA_ARROW_SCALE: f64 = 0.5;
 
 /// The keyframe lab's state.
 #[derive(Debug)]
@@ -96,6 +99,31 @@ impl SplineLab {
                 (after - before).length().to_degrees()
             })
             .fold(0.0, f64::max)
+    }
+
+    /// The angular velocity at `t` (radians per keyframe): the core's mean over a step of
+    /// [`VELOCITY_STEP`] on each side of `t` (one-sided at the ends), in the world frame and as
+    /// `ω_b = Rᵀω` in the body's.
+    fn omega_at(&self, spline: &Spline, t: f64) -> AngularVelocity {
+        let (lo, hi) = (
+            (t - VELOCITY_STEP).max(0.0),
+            (t + VELOCITY_STEP).min(self.player.end),
+        );
+        let step = AngularVelocity::between(&spline.sample(lo), &spline.sample(hi), hi - lo);
+        AngularVelocity::of_world(&spline.sample(t), step.world)
+    }
+
+    /// |ω| (degrees per keyframe) over the whole range for the path `f`, from the core's
+    /// central differences of the samples the paths are drawn with.
+    fn speeds(&self, f: impl Fn(f64) -> Rotation) -> Vec<(f64, f64)> {
+        let dt = 1.0 / SAMPLES_PER_SEGMENT as f64;
+        let n = SAMPLES_PER_SEGMENT * self.keys.len().saturating_sub(1);
+        let path: Vec<Rotation> = (0..=n).map(|k| f(k as f64 * dt)).collect();
+        angular_velocities(&path, dt)
+            .iter()
+            .enumerate()
+            .map(|(k, w)| (k as f64 * dt, w.world.length().to_degrees()))
+            .collect()
     }
 
     /// The spline over its whole range as rotations, and the keyframes: the sphere lab draws
@@ -185,15 +213,7 @@ impl SplineLab {
         let Some(spline) = self.spline() else {
             return edit.map(Edit::Rotation);
         };
-        let now = spline.sample(t);
-        let (i, h) = self.segment(t);
-        ui.strong(format!("At t = {t:.3}"));
-        ui.label(format!(
-            "segment: from key {i} to key {}, h = {h:.3}",
-            i + 1
-        ));
-        ui.monospace(format!("q(t) = {}", common::quat_text(&now, 6)));
-        if ui.button("show spline(t) in the panel").clicked() {
+        if let Some(now) = self.at_t(ui, &spline, t) {
             edit = Some(now);
         }
         ui.separator();
@@ -228,6 +248,33 @@ impl SplineLab {
         edit.map(Edit::Rotation)
     }
 
+    /// The "At t" section: the segment, q(t), ω(t) and `ω_b`; the rotation to show in the panel
+    /// when its button is clicked.
+    fn at_t(&self, ui: &mut egui::Ui, spline: &Spline, t: f64) -> Option<Rotation> {
+        let now = spline.sample(t);
+        let (i, h) = self.segment(t);
+        ui.strong(format!("At t = {t:.3}"));
+        ui.label(format!(
+            "segment: from key {i} to key {}, h = {h:.3}",
+            i + 1
+        ));
+        ui.monospace(format!("q(t) = {}", common::quat_text(&now, 6)));
+        let omega = self.omega_at(spline, t);
+        ui.monospace(format!(
+            "ω(t) = {} rad/key (world), |ω| = {:.2}°/key",
+            common::vec_text(omega.world, 3),
+            omega.world.length().to_degrees()
+        ))
+        .on_hover_text("the angular velocity: Ṙ Rᵀ = [ω]×, the axis and rate of the turn now");
+        ui.monospace(format!(
+            "ω_b = Rᵀω = {} (in the body's axes)",
+            common::vec_text(omega.body, 3)
+        ));
+        ui.button("show spline(t) in the panel")
+            .clicked()
+            .then_some(now)
+    }
+
     pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
         self.player.advance(ui);
         let t = self.player.t;
@@ -247,7 +294,8 @@ impl SplineLab {
             "spline(t), t = {t:.2}: key {i} to key {} (h = {h:.2})",
             i + 1
         );
-        let overlay = common::view(ui, "spline", rect, camera, &desc, &title, COLORS[0]);
+        let (view_rect, plot) = common::split_rows(rect, 0.72);
+        let overlay = common::view(ui, "spline", view_rect, camera, &desc, &title, COLORS[0]);
         overlay.path(
             &self.path(|t| self.piecewise_slerp(t)),
             palette::LAB_REFERENCE,
@@ -275,5 +323,78 @@ impl SplineLab {
             &format!("q(t) = {}", common::quat_text(&now, 4)),
             COLORS[0],
         );
+        // ω(t) on the body: the axis the body is turning about now, its length the rate.
+        let omega = self.omega_at(&spline, t).world;
+        overlay.arrow(
+            DVec3::ZERO,
+            omega * OMEGA_ARROW_SCALE,
+            palette::SPACE_OMEGA,
+            2.5,
+            "ω(t)",
+        );
+        overlay.caption(
+            2,
+            &format!(
+                "arrow: ω(t), {OMEGA_ARROW_SCALE} per rad/key; |ω| = {:.1}°/key",
+                omega.length().to_degrees()
+            ),
+            palette::SPACE_OMEGA,
+        );
+        let series = [
+            ("spline", COLORS[0], self.speeds(|t| spline.sample(t))),
+            (
+                "piecewise slerp",
+                palette::LAB_REFERENCE,
+                self.speeds(|t| self.piecewise_slerp(t)),
+            ),
+        ];
+        common::chart(
+            ui,
+            plot,
+            "|ω(t)| (°/keyframe) over t",
+            (0.0, self.player.end),
+            &series,
+            t,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Piecewise slerp turns at a constant rate within a segment (the angle between its keys per
+    /// keyframe) and changes rate abruptly at a key; the squad spline's |ω(t)| is continuous.
+    #[test]
+    fn angular_speed_chart_shows_slerps_corners_and_the_splines_smoothness() {
+        let lab = SplineLab::default();
+        let spline = lab.spline().expect("four keys");
+        let slerp = lab.speeds(|t| lab.piecewise_slerp(t));
+        let per_key = lab.keys[0].angle_to(&lab.keys[1]).to_degrees();
+        for &(t, speed) in slerp.iter().filter(|(t, _)| *t > 0.05 && *t < 0.95) {
+            assert!(
+                (speed - per_key).abs() < 1e-6,
+                "t = {t}: {speed} vs {per_key}"
+            );
+        }
+        let largest_step = |speeds: &[(f64, f64)]| {
+            speeds
+                .windows(2)
+                .map(|w| (w[1].1 - w[0].1).abs())
+                .fold(0.0, f64::max)
+        };
+        let spline_speeds = lab.speeds(|t| spline.sample(t));
+        assert!(largest_step(&slerp) > 10.0 * largest_step(&spline_speeds));
+        // The arrow's ω at t is the one the chart plots there, and ω_b = Rᵀω.
+        let t = 1.5;
+        let omega = lab.omega_at(&spline, t);
+        let k = SAMPLES_PER_SEGMENT * 3 / 2;
+        let (arrow, plotted) = (omega.world.length().to_degrees(), spline_speeds[k].1);
+        assert!(
+            (arrow - plotted).abs() < 1e-3 * plotted,
+            "{arrow} vs {plotted}"
+        );
+        let r = spline.sample(t);
+        assert!((r.inverse().apply(omega.world) - omega.body).length() < 1e-12);
     }
 }

@@ -495,14 +495,21 @@ fn panel_paste_box_enter_applies() {
         .get_by_label("paste box")
         .type_text(&format!("{s} 0 0 {s}"));
     harness.run();
-    assert_eq!(wxyz(&harness), [1.0, 0.0, 0.0, 0.0], "typing alone applies nothing");
+    assert_eq!(
+        wxyz(&harness),
+        [1.0, 0.0, 0.0, 0.0],
+        "typing alone applies nothing"
+    );
     harness.key_press(egui::Key::Enter);
     harness.run();
     let q = wxyz(&harness);
     close(q[0], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "w");
     close(q[3], std::f64::consts::FRAC_1_SQRT_2, 1e-15, "z");
     // Enter was the apply, not a new line in the box.
-    let text = harness.get_by_label("paste box").value().unwrap_or_default();
+    let text = harness
+        .get_by_label("paste box")
+        .value()
+        .unwrap_or_default();
     assert!(text.starts_with(s) && !text.contains('\n'), "{text:?}");
 }
 

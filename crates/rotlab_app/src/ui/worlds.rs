@@ -7,7 +7,7 @@
 use egui::RichText;
 use rotlab_core::conventions::{MatrixLayout, QuatLayout, QuatProduct, Reading};
 use rotlab_core::text::QuatOrder;
-use rotlab_core::{Frame, Rotation};
+use rotlab_core::{Axis, Frame, Rotation};
 
 use super::{PanelState, caption};
 use crate::state::{Edit, Worlds};
@@ -90,7 +90,48 @@ pub(super) fn show_worlds(
     );
 
     show_numbers(ui, rotation, frame, reading, product, panel.scalar_last);
+    show_composition(ui, rotation, product);
     edit
+}
+
+/// The product's effect on composition, on the numbers: the current rotation S after a quarter
+/// turn T about z, in rotlab's axes (w, x, y, z). In either convention `q_S ⊗ q_T` of that
+/// convention's numbers gives the numbers of S∘T ("T first"); multiplying the same numbers with
+/// the other product gives the numbers of T∘S.
+fn show_composition(ui: &mut egui::Ui, s: Rotation, product: QuatProduct) {
+    let t = Rotation::elementary(Axis::Z, std::f64::consts::FRAC_PI_2);
+    let (text, hover) = composition_lines(s, t, product);
+    ui.label(RichText::new(text).monospace())
+        .on_hover_text(hover);
+}
+
+/// The two lines [`show_composition`] shows: the product of the numbers and what it is.
+fn composition_lines(s: Rotation, t: Rotation, product: QuatProduct) -> (String, String) {
+    let (qs, qt) = (product.numbers(&s), product.numbers(&t));
+    let composed = product.multiply(qs, qt);
+    let other = match product {
+        QuatProduct::Hamilton => QuatProduct::Jpl,
+        QuatProduct::Jpl => QuatProduct::Hamilton,
+    };
+    let swapped = other.multiply(qs, qt);
+    let list = |q: [f64; 4]| q.map(show).join(", ");
+    let name = match product {
+        QuatProduct::Hamilton => "Hamilton",
+        QuatProduct::Jpl => "JPL",
+    };
+    (
+        format!(
+            "S∘T, T = 90° about z (rotlab's axes): q_S ⊗ q_T = ({})",
+            list(composed)
+        ),
+        format!(
+            "With {name} numbers (rotlab's axes, w x y z), {name}'s product q_S ⊗ q_T gives the \
+             numbers of S∘T: T first, then S. The other product of the same numbers gives ({}), \
+             the numbers of T∘S: mixing the conventions silently swaps the order. {}",
+            list(swapped),
+            product.describe()
+        ),
+    )
 }
 
 /// The rotation's matrix, quaternion and own Euler angles as `frame` writes them.
@@ -152,4 +193,24 @@ fn show_numbers(
             e.convention
         ));
     caption(ui, &format!("as {}", e.call));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 20 item 3: what each product does to composition order, on the numbers.
+    #[test]
+    fn each_product_composes_its_own_numbers_in_the_matrix_order() {
+        let s = Rotation::elementary(Axis::X, 0.7);
+        let t = Rotation::elementary(Axis::Z, std::f64::consts::FRAC_PI_2);
+        for product in [QuatProduct::Hamilton, QuatProduct::Jpl] {
+            let (line, hover) = composition_lines(s, t, product);
+            let st = product.numbers(&(s * t)).map(show).join(", ");
+            let ts = product.numbers(&(t * s)).map(show).join(", ");
+            assert_ne!(st, ts);
+            assert!(line.contains(&format!("({st})")), "{line} vs {st}");
+            assert!(hover.contains(&format!("({ts})")), "{hover} vs {ts}");
+        }
+    }
 }

@@ -26,6 +26,17 @@ fn panel_phone_390x844() {
     render("panel_390x844", [390.0, 844.0], "euler=xyz,30,20,10");
 }
 
+/// The World view alone, in Unreal's world with JPL's product, passive: the frame's matrix,
+/// quaternion and own angles, and the composition line.
+#[test]
+fn world_view_1280x720() {
+    render(
+        "world_view_1280x720",
+        [1280.0, 720.0],
+        "euler=xyz,30,20,10&views=world&frame=unreal&quat=jpl&reading=passive",
+    );
+}
+
 #[test]
 fn panel_near_lock_1280x720() {
     render(

@@ -349,8 +349,8 @@ fn test() -> Result {
         "-D",
         "warnings",
     ])?;
-    cargo(&[
-        "clippy",
+    // The crates that run in the browser, checked and documented for wasm32.
+    let web = [
         "-p",
         "rotlab_app",
         "-p",
@@ -359,10 +359,8 @@ fn test() -> Result {
         "hello",
         "--target",
         WASM_TARGET,
-        "--",
-        "-D",
-        "warnings",
-    ])?;
+    ];
+    cargo(&[&["clippy"][..], &web, &["--", "-D", "warnings"]].concat())?;
     // Broken intra-doc links and malformed doc comments fail like lints do. The web crates are
     // documented for wasm32 and xtask for the host, right after their clippy passes: rustdoc then
     // reuses the dependencies' metadata those passes built (a host doc of the whole workspace
@@ -370,18 +368,7 @@ fn test() -> Result {
     let doc_env = [("RUSTDOCFLAGS", "-D warnings")];
     run_with_env(
         &cargo_program(),
-        &[
-            "doc",
-            "--no-deps",
-            "-p",
-            "rotlab_app",
-            "-p",
-            "rotlab_core",
-            "-p",
-            "hello",
-            "--target",
-            WASM_TARGET,
-        ],
+        &[&["doc", "--no-deps"][..], &web].concat(),
         &doc_env,
     )?;
     run_with_env(

@@ -20,6 +20,27 @@ pub const FRAME_HISTORY: usize = 2000;
 /// Below this window width the panel goes under the scene instead of beside it.
 const NARROW_WIDTH: f32 = 700.0;
 
+/// Below this width (points) an open lab's controls and the panel's views share one drawer
+/// beside the scene instead of a panel each on either side of it: at 1280×720 in lecture mode
+/// (914 points) two panels left the scene a third of the width.
+const DRAWER_WIDTH: f32 = 1100.0;
+
+/// The share of the height (below the top bar) a phone's drawer takes at most: the scene keeps
+/// the rest, at least 40 % of the screen.
+const DRAWER_MAX_HEIGHT: f32 = 0.5;
+
+/// What the drawer of a lab (see [`DRAWER_WIDTH`]) shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum DrawerTab {
+    /// The open lab's controls.
+    #[default]
+    Lab,
+    /// The panel's views of the rotation.
+    Views,
+    /// Nothing: the scene takes the room; a button opens the drawer again.
+    Closed,
+}
+
 /// How long frames keep coming for a requested screenshot that has not arrived (seconds).
 const SCREENSHOT_WAIT_S: f64 = 10.0;
 
@@ -72,6 +93,8 @@ pub struct RotlabApp {
     handles: Vec<(String, egui::Pos2)>,
     /// The page's address bar (web), kept showing the state's fragment.
     address_bar: platform::AddressBar,
+    /// What a lab's drawer shows when space is short.
+    drawer: DrawerTab,
     ctx: egui::Context,
 }
 
@@ -106,6 +129,7 @@ impl RotlabApp {
             notice: None,
             handles: Vec::new(),
             address_bar: platform::AddressBar::new(),
+            drawer: DrawerTab::default(),
             ctx: cc.egui_ctx.clone(),
         };
         let fragment = fragment.filter(|f| !f.trim_start_matches('#').is_empty());
@@ -367,6 +391,165 @@ impl RotlabApp {
         }
     }
 
+    /// The top bar, the panel of views and the open lab's controls (or, where space is short,
+    /// one drawer for both: see [`DRAWER_WIDTH`]); an embed's compact panel.
+    fn panels(
+        &mut self,
+        ui: &mut egui::Ui,
+        narrow: bool,
+        side_frame: egui::Frame,
+        snapshot: &Snapshot,
+        edits: &mut Edits,
+        commands: &mut Vec<Command>,
+    ) {
+        let drawer = self.state.embed().is_none()
+            && self.state.lab().is_some()
+            && (narrow || ui.available_width() < DRAWER_WIDTH);
+        match self.state.embed() {
+            None if drawer => {
+                egui::Panel::top("top").frame(side_frame).show(ui, |ui| {
+                    commands.extend(chrome::top_bar(ui, &self.state));
+                });
+                self.drawer_panel(ui, narrow, side_frame, snapshot, edits);
+            }
+            None => {
+                egui::Panel::top("top").frame(side_frame).show(ui, |ui| {
+                    commands.extend(chrome::top_bar(ui, &self.state));
+                });
+                // Hidden (H, `&panel=0`), or with no view to show (`&views=none`): the scene
+                // takes the room. A message about a refused link still shows.
+                let panel_shown = self.state.shows(Part::Panel)
+                    && (!self.state.views().names().is_empty() || self.message.is_some());
+                let panel = if narrow {
+                    egui::Panel::bottom("panel")
+                        .resizable(true)
+                        .default_size(ui.available_height() * DRAWER_MAX_HEIGHT)
+                        .max_size(ui.available_height() * DRAWER_MAX_HEIGHT)
+                } else {
+                    egui::Panel::left("panel")
+                        .resizable(true)
+                        .default_size(340.0)
+                };
+                if panel_shown {
+                    panel.frame(side_frame).show(ui, |ui| {
+                        scene::over_backdrop(ui, |ui| {
+                            let out = egui::ScrollArea::vertical().show(ui, |ui| {
+                                if let Some(message) = &self.message {
+                                    ui.colored_label(ui.visuals().error_fg_color, message);
+                                }
+                                ui::panel(ui, &self.state, snapshot, &mut self.panel, edits);
+                            });
+                            crate::layout_probe::scrolled(ui.ctx(), out.inner_rect, false);
+                        });
+                    });
+                }
+            }
+            Some(EmbedMode::SceneOnly) => {}
+            Some(_view) => {
+                // Scene and one view: the panel, compact, under the scene.
+                egui::Panel::bottom("panel")
+                    .resizable(false)
+                    .frame(side_frame)
+                    .show(ui, |ui| {
+                        ui::panel(ui, &self.state, snapshot, &mut self.panel, edits);
+                    });
+            }
+        }
+
+        if let Some(lab) = self.state.lab().filter(|_| !drawer) {
+            let side = if narrow {
+                egui::Panel::bottom("lab")
+            } else {
+                egui::Panel::right("lab")
+            };
+            side.resizable(true)
+                .default_size(320.0)
+                .frame(side_frame)
+                .show(ui, |ui| {
+                    scene::over_backdrop(ui, |ui| {
+                        let out = egui::ScrollArea::vertical().show(ui, |ui| {
+                            edits.extend(self.labs.controls(ui, lab, &self.state));
+                        });
+                        crate::layout_probe::scrolled(ui.ctx(), out.inner_rect, false);
+                    });
+                });
+        }
+    }
+
+    /// The drawer of a lab where space is short: tabs for the lab's controls and the panel's
+    /// views (or neither, the scene taking the room), at the bottom on a phone (at most
+    /// [`DRAWER_MAX_HEIGHT`] of the height) and on the right otherwise.
+    fn drawer_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        narrow: bool,
+        frame: egui::Frame,
+        snapshot: &Snapshot,
+        edits: &mut Edits,
+    ) {
+        let Some(lab) = self.state.lab() else {
+            return;
+        };
+        let closed = self.drawer == DrawerTab::Closed;
+        let panel = if narrow {
+            let max = ui.available_height() * DRAWER_MAX_HEIGHT;
+            egui::Panel::bottom("drawer")
+                .resizable(!closed)
+                .default_size(max)
+                .max_size(max)
+        } else {
+            egui::Panel::right("drawer")
+                .resizable(!closed)
+                .default_size(320.0)
+        };
+        panel.frame(frame).show(ui, |ui| {
+            scene::over_backdrop(ui, |ui| {
+                ui.horizontal_wrapped(|ui| {
+                    if closed {
+                        if ui
+                            .button("Show controls")
+                            .on_hover_text("the lab's controls and the views of the rotation")
+                            .clicked()
+                        {
+                            self.drawer = DrawerTab::Lab;
+                        }
+                        return;
+                    }
+                    ui.selectable_value(&mut self.drawer, DrawerTab::Lab, "Lab controls");
+                    ui.selectable_value(&mut self.drawer, DrawerTab::Views, "Views");
+                    if ui
+                        .button("Hide controls")
+                        .on_hover_text("give the scene the whole room")
+                        .clicked()
+                    {
+                        self.drawer = DrawerTab::Closed;
+                    }
+                });
+                if self.drawer == DrawerTab::Closed {
+                    return;
+                }
+                ui.separator();
+                let out = egui::ScrollArea::vertical().show(ui, |ui| match self.drawer {
+                    DrawerTab::Lab => edits.extend(self.labs.controls(ui, lab, &self.state)),
+                    DrawerTab::Views => {
+                        if let Some(message) = &self.message {
+                            ui.colored_label(ui.visuals().error_fg_color, message);
+                        }
+                        ui::panel(ui, &self.state, snapshot, &mut self.panel, edits);
+                    }
+                    DrawerTab::Closed => {}
+                });
+                crate::layout_probe::scrolled(ui.ctx(), out.inner_rect, false);
+            });
+        });
+    }
+
+    /// Where the scene (or the open lab's view) was drawn in the last frame, in points.
+    #[must_use]
+    pub fn scene_rect(&self) -> egui::Rect {
+        self.scene_rect
+    }
+
     /// Shows `text` as a confirmation for [`NOTICE_S`] seconds.
     fn notify(&mut self, text: String) {
         let until = self.ctx.input(|i| i.time) + NOTICE_S;
@@ -434,67 +617,7 @@ impl eframe::App for RotlabApp {
         let mut commands = command::pressed(ui);
         let mut edits = Edits::default();
 
-        match self.state.embed() {
-            None => {
-                egui::Panel::top("top").frame(side_frame).show(ui, |ui| {
-                    commands.extend(chrome::top_bar(ui, &self.state));
-                });
-                // Hidden (H, `&panel=0`), or with no view to show (`&views=none`): the scene
-                // takes the room. A message about a refused link still shows.
-                let panel_shown = self.state.shows(Part::Panel)
-                    && (!self.state.views().names().is_empty() || self.message.is_some());
-                let panel = if narrow {
-                    egui::Panel::bottom("panel")
-                        .resizable(true)
-                        .default_size(ui.available_height() * 0.5)
-                } else {
-                    egui::Panel::left("panel")
-                        .resizable(true)
-                        .default_size(340.0)
-                };
-                if panel_shown {
-                    panel.frame(side_frame).show(ui, |ui| {
-                        scene::over_backdrop(ui, |ui| {
-                            egui::ScrollArea::vertical().show(ui, |ui| {
-                                if let Some(message) = &self.message {
-                                    ui.colored_label(ui.visuals().error_fg_color, message);
-                                }
-                                ui::panel(ui, &self.state, &snapshot, &mut self.panel, &mut edits);
-                            });
-                        });
-                    });
-                }
-            }
-            Some(EmbedMode::SceneOnly) => {}
-            Some(_view) => {
-                // Scene and one view: the panel, compact, under the scene.
-                egui::Panel::bottom("panel")
-                    .resizable(false)
-                    .frame(side_frame)
-                    .show(ui, |ui| {
-                        ui::panel(ui, &self.state, &snapshot, &mut self.panel, &mut edits);
-                    });
-            }
-        }
-
-        if let Some(lab) = self.state.lab() {
-            let side = if narrow {
-                egui::Panel::bottom("lab")
-            } else {
-                egui::Panel::right("lab")
-            };
-            side.resizable(true)
-                .default_size(320.0)
-                .frame(side_frame)
-                .show(ui, |ui| {
-                    scene::over_backdrop(ui, |ui| {
-                        egui::ScrollArea::vertical().show(ui, |ui| {
-                            edits.extend(self.labs.controls(ui, lab, &self.state));
-                        });
-                    });
-                });
-        }
-
+        self.panels(ui, narrow, side_frame, &snapshot, &mut edits, &mut commands);
         self.central_panel(ui, &snapshot, &mut edits);
         self.windows(ui.ctx(), &mut commands);
 

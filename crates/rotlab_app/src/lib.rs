@@ -7,6 +7,7 @@ pub mod command;
 pub mod export;
 pub mod fonts;
 pub mod labs;
+pub mod layout_probe;
 pub mod palette;
 pub mod platform;
 pub mod scene;

@@ -4,12 +4,15 @@
 //! notes §6): (a + ib)(c + id), r·e^{iθ} with r ≠ 1 scaling as well as turning, and the inverse
 //! e^{−iθ}.
 
-use egui::{Color32, Pos2, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 use rotlab_core::notes::complex::Complex;
 use rotlab_core::{Axis, DVec2, DVec3, Rotation, Rotation2};
 
 use super::common::{self, COLORS, Player};
 use crate::palette;
+
+/// A text of the plane view: where (and how aligned there), what, in which font and colour.
+type PlaneText = (Pos2, egui::Align2, String, egui::FontId, Color32);
 
 /// The plane lab's state.
 #[derive(Debug)]
@@ -208,6 +211,8 @@ impl PlaneLab {
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "plane view"));
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, crate::palette::BACKGROUND);
+        // Every text is placed at the end, clear of the ones before it (the title first).
+        let texts: std::cell::RefCell<Vec<PlaneText>> = std::cell::RefCell::default();
         let center = rect.center();
         let unit = rect.width().min(rect.height()) * 0.36;
         let to_screen =
@@ -247,20 +252,20 @@ impl PlaneLab {
         );
         let font = egui::FontId::proportional(15.0);
         let grey = palette::PLANE_LABEL;
-        painter.text(
+        texts.borrow_mut().push((
             to_screen(DVec2::new(1.12, 0.03)),
             egui::Align2::LEFT_BOTTOM,
-            "Re (x)",
+            "Re (x)".to_string(),
             font.clone(),
             grey,
-        );
-        painter.text(
+        ));
+        texts.borrow_mut().push((
             to_screen(DVec2::new(0.03, 1.28)),
             egui::Align2::LEFT_TOP,
-            "Im (y)",
+            "Im (y)".to_string(),
             font.clone(),
             grey,
-        );
+        ));
         painter.circle_stroke(center, unit, Stroke::new(1.5, palette::PLANE_CIRCLE));
 
         let theta = self.theta();
@@ -293,13 +298,13 @@ impl PlaneLab {
         let vector = |p: DVec2, color: Color32, text: &str| {
             let (a, b) = (to_screen(DVec2::ZERO), to_screen(p));
             painter.arrow(a, b - a, Stroke::new(2.5, color));
-            painter.text(
+            texts.borrow_mut().push((
                 b + Vec2::new(6.0, -4.0),
                 egui::Align2::LEFT_BOTTOM,
-                text,
+                text.to_string(),
                 egui::FontId::proportional(15.0),
                 color,
-            );
+            ));
         };
         vector(self.v, COLORS[1].gamma_multiply(0.6), "v");
         vector(theta.apply(self.v), COLORS[1], "M_θ v");
@@ -308,24 +313,24 @@ impl PlaneLab {
             vector(z.apply(self.v), COLORS[3], "z·v = r e^(iθ) v");
             let p = to_screen(DVec2::new(z.re, z.im));
             painter.circle_stroke(p, 6.0, Stroke::new(2.0, COLORS[3]));
-            painter.text(
+            texts.borrow_mut().push((
                 p + Vec2::new(9.0, 10.0),
                 egui::Align2::LEFT_CENTER,
-                format!("z, |z| = {:.2}", z.norm()),
+                format!("z, |z| = {:.2}", z.norm()).to_string(),
                 font.clone(),
                 COLORS[3],
-            );
+            ));
         }
         let inverse = theta.inverse().complex();
         let p = to_screen(DVec2::new(inverse.0, inverse.1));
         painter.circle_stroke(p, 6.0, Stroke::new(2.0, COLORS[0]));
-        painter.text(
+        texts.borrow_mut().push((
             p + Vec2::new(9.0, 0.0),
             egui::Align2::LEFT_CENTER,
-            "e^(−iθ)",
+            "e^(−iθ)".to_string(),
             font.clone(),
             COLORS[0],
-        );
+        ));
 
         for (r, color, text) in [
             (theta, COLORS[0], "e^(iθ)"),
@@ -336,23 +341,47 @@ impl PlaneLab {
             let p = to_screen(DVec2::new(a, b));
             painter.circle_filled(p, 6.0, color);
             painter.circle_stroke(p, 6.0, Stroke::new(1.0, palette::LAB_MARK_OUTLINE));
-            painter.text(
+            texts.borrow_mut().push((
                 p + Vec2::new(9.0, 0.0),
                 egui::Align2::LEFT_CENTER,
-                text,
+                text.to_string(),
                 font.clone(),
                 color,
-            );
+            ));
         }
-        painter.text(
-            rect.left_top() + Vec2::new(10.0, 8.0),
-            egui::Align2::LEFT_TOP,
+        let title = painter.layout(
             format!(
                 "θ = {:.1}°, φ = {:.1}°: the unit circle is the group of plane rotations",
                 self.player.t, self.phi
             ),
             font,
             palette::LAB_TITLE,
+            rect.width() - 20.0,
         );
+        let title_rect = Rect::from_min_size(rect.left_top() + Vec2::new(10.0, 8.0), title.size());
+        painter.galley(title_rect.min, title, palette::LAB_TITLE);
+        let mut placed = vec![title_rect];
+        let texts = texts.into_inner();
+        let galleys: Vec<_> = texts
+            .into_iter()
+            .map(|(at, align, text, font, color)| {
+                let galley = painter.layout_no_wrap(text, font, color);
+                let centre = align.anchor_size(at, galley.size()).center();
+                (centre, galley, color)
+            })
+            .collect();
+        let anchors: Vec<_> = galleys
+            .iter()
+            .map(|(c, g, _)| (*c, g.size() + Vec2::new(2.0, 4.0)))
+            .collect();
+        let centres =
+            crate::scene::label_placement::place_labels_among(&anchors, rect, &mut placed);
+        // One with no free spot (a phone's small plane) is left out: the controls show each.
+        for ((_, galley, color), (centre, free)) in galleys.into_iter().zip(centres) {
+            if !free {
+                continue;
+            }
+            painter.galley(centre - galley.size() / 2.0, galley, color);
+        }
     }
 }

@@ -20,7 +20,7 @@ mod content;
 mod gpu;
 mod grab;
 mod handles;
-mod label_placement;
+pub mod label_placement;
 mod mesh;
 mod obj;
 
@@ -328,7 +328,7 @@ fn same_desc(a: &SceneDesc, b: &SceneDesc) -> bool {
 
 /// Paints the axis letters and angle labels over the scene, at their projected points. In a
 /// small scene (a phone) they are drawn smaller, and a label that would cover one already drawn
-/// moves beside it (see [`label_placement::place_labels`]), so near gimbal lock, where rings and axes crowd
+/// (or the view's title) moves beside it, or is left out where there is no room (see [`label_placement::place_labels_among`]), so near gimbal lock, where rings and axes crowd
 /// together, every label stays readable.
 fn paint_labels(
     painter: &egui::Painter,
@@ -356,12 +356,48 @@ fn paint_labels(
         ));
         shown.push((galley, color));
     }
-    let centres = label_placement::place_labels(&anchors, rect);
-    for ((galley, color), centre) in shown.into_iter().zip(centres) {
+    // Around what the view reserved (its title), and left for what it paints over the scene.
+    let ctx = painter.ctx();
+    let mut placed = take_texts(ctx, rect);
+    // Inside what is seen of the scene: a central panel clips its margin off the scene's rect.
+    let seen = rect.intersect(painter.clip_rect());
+    let centres = label_placement::place_labels_among(&anchors, seen, &mut placed);
+    note_texts(ctx, rect, placed);
+    // A label with no free spot (a crowded small view: a phone's interp views) is left out
+    // rather than printed over another; the panel shows every angle.
+    for ((galley, color), (centre, free)) in shown.into_iter().zip(centres) {
+        if !free {
+            continue;
+        }
         let min = centre - galley.size() / 2.0;
         painter.galley_with_override_text_color(min + egui::vec2(1.0, 1.0), galley.clone(), shadow);
         painter.galley(min, galley, color);
     }
+}
+
+/// Where the texts of a scene drawn in `rect` are noted for one frame: what the view reserves
+/// before the scene's labels are placed (a title), then the labels' own rectangles, for the
+/// view's overlay texts to keep clear of (see [`label_placement::place_labels_among`]).
+fn texts_id(rect: egui::Rect) -> egui::Id {
+    // In whole points: egui rounds a child's rectangle to the pixel grid.
+    let r = rect.round();
+    egui::Id::unique("scene texts").with([r.min.x, r.min.y, r.max.x, r.max.y].map(f32::to_bits))
+}
+
+/// Notes `texts` (rectangles) as on the scene in `rect` in this pass (see [`texts_id`]).
+pub fn note_texts(ctx: &egui::Context, rect: egui::Rect, texts: Vec<egui::Rect>) {
+    let pass = ctx.cumulative_pass_nr();
+    ctx.data_mut(|d| d.insert_temp(texts_id(rect), (pass, texts)));
+}
+
+/// The texts noted on the scene in `rect` in this pass, taken (an earlier pass's are stale).
+#[must_use]
+pub fn take_texts(ctx: &egui::Context, rect: egui::Rect) -> Vec<egui::Rect> {
+    let pass = ctx.cumulative_pass_nr();
+    ctx.data_mut(|d| d.remove_temp::<(u64, Vec<egui::Rect>)>(texts_id(rect)))
+        .filter(|(noted, _)| *noted == pass)
+        .map(|(_, texts)| texts)
+        .unwrap_or_default()
 }
 
 /// The side of a scene (points) from which labels are drawn at full size.

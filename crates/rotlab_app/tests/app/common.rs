@@ -124,3 +124,70 @@ pub fn shows(harness: &Harness<'_, RotlabApp>, needle: &str) -> bool {
         .next()
         .is_some()
 }
+
+/// The whole app without a GPU (no wgpu: nothing is rendered, everything is laid out and
+/// painted into egui's shapes exactly as with one), `size` points, `fragment` applied. For tests
+/// that read the frame's shapes, where building a device per window would cost most of the time.
+pub fn app_unrendered(fragment: &str, size: [f32; 2]) -> Harness<'static, RotlabApp> {
+    let fragment = fragment.to_owned();
+    let mut harness = Harness::builder().with_size(size).build_eframe(move |cc| {
+        rotlab_app::layout_probe::enable(&cc.egui_ctx);
+        RotlabApp::new(cc, Some(&fragment))
+    });
+    settle(&mut harness);
+    harness
+}
+
+/// One text painted in the last frame: its string, the rectangle of its glyphs (points) and the
+/// rectangle it was clipped to.
+#[derive(Clone, Debug)]
+pub struct PaintedText {
+    pub text: String,
+    pub rect: egui::Rect,
+    pub clip: egui::Rect,
+}
+
+/// Every text painted in the last frame, widgets' and painter-drawn alike (scene labels, chart
+/// legends), in paint order. A galley painted twice (a label's shadow under it) counts once;
+/// blank galleys (no glyphs) are left out.
+pub fn painted_texts(harness: &Harness<'_, RotlabApp>) -> Vec<PaintedText> {
+    fn walk(
+        shape: &egui::Shape,
+        clip: egui::Rect,
+        seen: &mut Vec<(*const egui::Galley, egui::Pos2)>,
+        out: &mut Vec<PaintedText>,
+    ) {
+        match shape {
+            egui::Shape::Vec(shapes) => {
+                for s in shapes {
+                    walk(s, clip, seen, out);
+                }
+            }
+            egui::Shape::Text(t) => {
+                let ptr = std::sync::Arc::as_ptr(&t.galley);
+                let rect = t.visual_bounding_rect();
+                // A shadow is the same galley a point or so from the text; the same galley
+                // elsewhere is another label with the same text (egui caches galleys).
+                let shadow = seen
+                    .iter()
+                    .any(|&(p, at)| p == ptr && (at - t.pos).length() <= 2.0);
+                if shadow || !rect.is_positive() || t.galley.text().trim().is_empty() {
+                    return;
+                }
+                seen.push((ptr, t.pos));
+                out.push(PaintedText {
+                    text: t.galley.text().to_owned(),
+                    rect,
+                    clip,
+                });
+            }
+            _ => {}
+        }
+    }
+    let mut seen = Vec::new();
+    let mut out = Vec::new();
+    for clipped in &harness.output().shapes {
+        walk(&clipped.shape, clipped.clip_rect, &mut seen, &mut out);
+    }
+    out
+}

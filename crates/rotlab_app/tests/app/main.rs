@@ -11,6 +11,7 @@ mod labs_app;
 mod labs_notes;
 mod labs_space;
 mod labs_spline_tour;
+mod layout;
 mod panel_edit;
 mod panel_snapshot;
 mod scene_handles;

@@ -2,7 +2,7 @@
 //! (the quaternion hemisphere, the stereographic picture, the rotation-vector ball). Points are
 //! given in the ball's own coordinates and scaled so that the ball fills the view.
 
-use egui::{Color32, Pos2, Rect, Sense, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Sense, Stroke};
 use rotlab_core::DVec3;
 use rotlab_core::space::PathPiece;
 
@@ -83,19 +83,14 @@ pub fn ball_view(
         outline,
         Stroke::new(1.5, palette::SPACE_BALL_OUTLINE),
     ));
+    view.overlay
+        .title(title, egui::FontId::proportional(15.0), palette::LAB_TITLE);
     for (i, name) in ["x", "y", "z"].into_iter().enumerate() {
         let tip = DVec3::from_array(std::array::from_fn(|k| if k == i { 1.0 } else { 0.0 }));
         let color = palette::AXIS[i].gamma_multiply(0.7);
         view.line(-tip * radius, tip * radius * 1.12, color, 1.0);
         view.text(tip * radius * 1.16, name, color);
     }
-    view.overlay.painter.text(
-        rect.left_top() + Vec2::new(8.0, 6.0),
-        egui::Align2::LEFT_TOP,
-        title,
-        egui::FontId::proportional(15.0),
-        palette::LAB_TITLE,
-    );
     view
 }
 
@@ -198,9 +193,8 @@ impl BallView {
     /// A text centred on a point.
     fn text(&self, p: DVec3, text: &str, color: Color32) {
         if let Some(s) = self.project(p) {
-            self.overlay.painter.text(
-                s,
-                egui::Align2::CENTER_CENTER,
+            self.overlay.place_text(
+                Rect::from_center_size(s, egui::Vec2::ZERO),
                 text,
                 egui::FontId::proportional(14.0),
                 color,

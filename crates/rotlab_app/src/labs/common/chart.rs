@@ -20,8 +20,32 @@ pub fn chart(
     let light = !ui.visuals().dark_mode;
     let ink = |c: Color32| palette::on_theme(c, light);
     painter.rect_filled(rect, 4.0, ink(palette::CHART_FILL));
+    let small = egui::FontId::proportional(12.0);
+    // The title at the top left, the legend at the top right; when they do not fit side by side
+    // (a narrow chart, lecture mode) the legend takes a row of its own under the title.
+    let title = painter.layout(
+        title.to_owned(),
+        egui::FontId::proportional(13.0),
+        ink(palette::LAB_TITLE),
+        rect.width() - 16.0,
+    );
+    let legend: Vec<_> = series
+        .iter()
+        .map(|(name, color, _)| {
+            painter.layout_no_wrap((*name).to_owned(), small.clone(), ink(*color))
+        })
+        .collect();
+    let legend_width: f32 = legend.iter().map(|g| g.size().x + 14.0).sum();
+    let beside = title.size().x + 16.0 + legend_width + 12.0 <= rect.width();
+    let legend_y = if beside {
+        rect.min.y + 6.0
+    } else {
+        rect.min.y + 6.0 + title.size().y
+    };
+    let top = legend_y - rect.min.y + legend.first().map_or(0.0, |g| g.size().y) + 6.0;
+    painter.galley(rect.min + Vec2::new(8.0, 4.0), title, Color32::PLACEHOLDER);
     let plot = Rect::from_min_max(
-        rect.min + Vec2::new(48.0, 24.0),
+        rect.min + Vec2::new(48.0, top.max(24.0)),
         rect.max - Vec2::new(12.0, 22.0),
     );
     let y_max = series
@@ -43,15 +67,7 @@ pub fn chart(
     let axis = Stroke::new(1.0, ink(palette::CHART_AXIS));
     painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
     painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
-    let small = egui::FontId::proportional(12.0);
     let grey = ink(palette::CHART_TEXT);
-    painter.text(
-        rect.min + Vec2::new(8.0, 4.0),
-        egui::Align2::LEFT_TOP,
-        title,
-        egui::FontId::proportional(13.0),
-        ink(palette::LAB_TITLE),
-    );
     for k in 0..=2 {
         let y = y_max * f64::from(k) / 2.0;
         let p = to_screen(x0, y);
@@ -63,18 +79,9 @@ pub fn chart(
             grey,
         );
     }
-    for k in 0..=4 {
-        let x = x0 + (x1 - x0) * f64::from(k) / 4.0;
-        painter.text(
-            to_screen(x, 0.0) + Vec2::new(0.0, 3.0),
-            egui::Align2::CENTER_TOP,
-            format!("{x:.2}"),
-            small.clone(),
-            grey,
-        );
-    }
+    x_ticks(&painter, plot, x_range, &small, grey);
     let mut legend_x = rect.max.x - 12.0;
-    for (name, color, points) in series.iter().rev() {
+    for ((_, color, points), galley) in series.iter().zip(legend).rev() {
         let line: Vec<Pos2> = points
             .iter()
             .filter(|p| p.1.is_finite())
@@ -82,9 +89,8 @@ pub fn chart(
             .collect();
         let color = ink(*color);
         painter.add(egui::Shape::line(line, Stroke::new(2.0, color)));
-        let galley = painter.layout_no_wrap((*name).to_owned(), small.clone(), color);
         legend_x -= galley.size().x;
-        painter.galley(Pos2::new(legend_x, rect.min.y + 6.0), galley, color);
+        painter.galley(Pos2::new(legend_x, legend_y), galley, color);
         legend_x -= 14.0;
     }
     let c = to_screen(cursor, 0.0).x;
@@ -92,4 +98,44 @@ pub fn chart(
         [Pos2::new(c, plot.min.y), Pos2::new(c, plot.max.y)],
         Stroke::new(1.0, ink(palette::LAB_CAPTION)),
     );
+}
+
+/// As many ticks on the x axis of `plot` (up to five) as fit without touching; the last one ends
+/// at the plot's end, so it stays inside the chart.
+fn x_ticks(
+    painter: &egui::Painter,
+    plot: Rect,
+    (x0, x1): (f64, f64),
+    font: &egui::FontId,
+    color: Color32,
+) {
+    let tick_text = |x: f64| format!("{x:.2}");
+    let widest = [x0, x1]
+        .iter()
+        .map(|&x| {
+            painter
+                .layout_no_wrap(tick_text(x), font.clone(), color)
+                .size()
+                .x
+        })
+        .fold(0.0_f32, f32::max);
+    let intervals = (1..=4_u8)
+        .rev()
+        .find(|&n| plot.width() / f32::from(n) >= widest + 8.0)
+        .unwrap_or(1);
+    for k in 0..=intervals {
+        let u = f64::from(k) / f64::from(intervals);
+        let align = if k == intervals {
+            egui::Align2::RIGHT_TOP
+        } else {
+            egui::Align2::CENTER_TOP
+        };
+        painter.text(
+            Pos2::new(plot.min.x + u as f32 * plot.width(), plot.max.y + 3.0),
+            align,
+            tick_text(x0 + (x1 - x0) * u),
+            font.clone(),
+            color,
+        );
+    }
 }

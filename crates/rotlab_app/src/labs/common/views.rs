@@ -138,6 +138,21 @@ fn view_of(
     // A view narrower than tall sees the body through the same vertical field of view, so it
     // would be cropped at the sides: move the eye back for it, and keep the shared camera's own
     // distance (orbiting in any view still turns them all).
+    // The title, wrapped to the view's width, is reserved before the scene places its labels.
+    let title = ui.painter().layout(
+        title.to_owned(),
+        egui::FontId::monospace(14.0),
+        palette::on_theme(title_color, !ui.visuals().dark_mode),
+        (rect.width() - 16.0).max(8.0),
+    );
+    let title_at = rect.left_top() + Vec2::new(8.0, 6.0);
+    let title_rect = Rect::from_min_size(title_at, title.size());
+    // And the bottom line, where a lab writes its first caption.
+    let caption_line = Rect::from_min_max(
+        rect.left_bottom() + Vec2::new(0.0, -6.0 - CAPTION_SIZE * 1.3),
+        rect.right_bottom(),
+    );
+    scene::note_texts(ui.ctx(), rect, vec![title_rect, caption_line]);
     let fit = (1.0 / rect.aspect_ratio().max(0.1)).max(1.0);
     let mut view_camera = camera.clone();
     view_camera.distance *= fit;
@@ -156,15 +171,15 @@ fn view_of(
     camera.yaw = view_camera.yaw;
     camera.pitch = view_camera.pitch;
     camera.distance = view_camera.distance / fit;
-    overlay.painter.text(
-        rect.left_top() + Vec2::new(8.0, 6.0),
-        egui::Align2::LEFT_TOP,
-        title,
-        egui::FontId::monospace(14.0),
-        overlay.ink(title_color),
-    );
+    overlay
+        .painter
+        .galley(title_at, title, Color32::PLACEHOLDER);
     (overlay, output)
 }
+
+/// The size of a caption's letters (points), and the smallest it is set to fit a narrow view.
+const CAPTION_SIZE: f32 = 13.0;
+const MIN_CAPTION_SIZE: f32 = 9.0;
 
 /// Paints over a 3D view with the view's own camera projection, in colours made readable on the
 /// page's theme ([`palette::on_theme`]).
@@ -176,18 +191,56 @@ pub struct Overlay {
     light: bool,
     /// The view's camera (its matrices are recomputed per point: the type is the scene's own).
     camera: OrbitCamera,
+    /// The rectangles of the texts already on the view (the scene's labels, the title, texts
+    /// painted here): a new label moves beside them.
+    texts: std::cell::RefCell<Vec<Rect>>,
 }
 
 impl Overlay {
     /// An overlay of `rect` seen by `camera`.
     #[must_use]
     pub fn new(ui: &egui::Ui, rect: Rect, camera: &OrbitCamera) -> Self {
+        let texts = scene::take_texts(ui.ctx(), rect);
         Self {
             painter: ui.painter_at(rect),
             rect,
             light: !ui.visuals().dark_mode,
             camera: camera.clone(),
+            texts: std::cell::RefCell::new(texts),
         }
+    }
+
+    /// A title at the top left, wrapped to the view's width; later texts keep clear of it.
+    pub fn title(&self, text: &str, font: egui::FontId, color: Color32) {
+        let color = self.ink(color);
+        let galley = self.painter.layout(
+            text.to_owned(),
+            font,
+            color,
+            (self.rect.width() - 16.0).max(8.0),
+        );
+        let rect = Rect::from_min_size(self.rect.left_top() + Vec2::new(8.0, 6.0), galley.size());
+        self.texts.borrow_mut().push(rect);
+        self.painter.galley(rect.min, galley, color);
+    }
+
+    /// Paints `text` near the box `at` (where it would go) but clear of the texts already on the
+    /// view and inside it.
+    pub fn place_text(&self, at: Rect, text: &str, font: egui::FontId, color: Color32) {
+        let galley = self.painter.layout_no_wrap(text.to_owned(), font, color);
+        let size = galley.size();
+        // Kept clear with a margin: brackets and descenders fill the whole line.
+        let clear = size + Vec2::new(2.0, 4.0);
+        let centre = {
+            let mut texts = self.texts.borrow_mut();
+            scene::label_placement::place_labels_among(
+                &[(at.center(), clear)],
+                self.rect,
+                &mut texts,
+            )[0]
+            .0
+        };
+        self.painter.galley(centre - size / 2.0, galley, color);
     }
 
     /// `color` as it is drawn on this view's theme.
@@ -255,13 +308,9 @@ impl Overlay {
         };
         self.painter.arrow(a, b - a, Stroke::new(width, color));
         if !text.is_empty() {
-            self.painter.text(
-                b + Vec2::new(6.0, -6.0),
-                egui::Align2::LEFT_BOTTOM,
-                text,
-                egui::FontId::proportional(14.0),
-                color,
-            );
+            let font = egui::FontId::proportional(14.0);
+            let at = self.text_box(b + Vec2::new(6.0, -6.0), text, &font);
+            self.place_text(at, text, font, color);
         }
     }
 
@@ -269,25 +318,42 @@ impl Overlay {
     pub fn label(&self, p: DVec3, text: &str, color: Color32) {
         let color = self.ink(color);
         if let Some(s) = self.project(p) {
-            self.painter.text(
-                s + Vec2::new(7.0, -7.0),
-                egui::Align2::LEFT_BOTTOM,
-                text,
-                egui::FontId::monospace(13.0),
-                color,
-            );
+            let font = egui::FontId::monospace(13.0);
+            let at = self.text_box(s + Vec2::new(7.0, -7.0), text, &font);
+            self.place_text(at, text, font, color);
         }
     }
 
+    /// The box of `text` in `font` whose bottom left corner is `corner`.
+    fn text_box(&self, corner: Pos2, text: &str, font: &egui::FontId) -> Rect {
+        let size = self
+            .painter
+            .layout_no_wrap(text.to_owned(), font.clone(), Color32::PLACEHOLDER)
+            .size();
+        Rect::from_min_size(corner - Vec2::new(0.0, size.y), size)
+    }
+
     /// A text line at the bottom left of the view (`line` 0 is the lowest).
+    /// A caption wider than the view is set smaller (down to [`MIN_CAPTION_SIZE`]) and then wrapped.
     pub fn caption(&self, line: usize, text: &str, color: Color32) {
         let color = self.ink(color);
-        self.painter.text(
-            self.rect.left_bottom() + Vec2::new(8.0, -6.0 - 18.0 * line as f32),
-            egui::Align2::LEFT_BOTTOM,
-            text,
-            egui::FontId::monospace(13.0),
-            color,
-        );
+        let room = (self.rect.width() - 16.0).max(8.0);
+        let full = self
+            .painter
+            .layout_no_wrap(
+                text.to_owned(),
+                egui::FontId::monospace(CAPTION_SIZE),
+                color,
+            )
+            .size()
+            .x;
+        let size = (CAPTION_SIZE * room / full.max(1.0)).clamp(MIN_CAPTION_SIZE, CAPTION_SIZE);
+        let galley =
+            self.painter
+                .layout(text.to_owned(), egui::FontId::monospace(size), color, room);
+        let corner = self.rect.left_bottom() + Vec2::new(8.0, -6.0 - 18.0 * line as f32);
+        let rect = Rect::from_min_size(corner - Vec2::new(0.0, galley.size().y), galley.size());
+        self.texts.borrow_mut().push(rect);
+        self.painter.galley(rect.min, galley, color);
     }
 }

@@ -59,31 +59,54 @@ pub fn page(ui: &mut egui::Ui, state: &AppState) {
     let r = state.world_from_body();
     let inv = Inverses::of(&r);
     let m = r.to_matrix();
-    ui.columns(3, |cols| {
-        cols[0].label(RichText::new("Matrix: M⁻¹ = Mᵀ").strong());
-        common::matrix_grid(&mut cols[0], "notes inv m", m);
-        cols[0].label("transposed:");
-        common::matrix_grid(&mut cols[0], "notes inv mt", inv.transpose);
-        cols[1].label(RichText::new("Quaternion: q⁻¹ = a − b").strong());
-        cols[1].monospace(format!("q   = {}", quat(r.wxyz())));
-        cols[1].monospace(format!("q⁻¹ = {}", quat(inv.conjugate)));
-        cols[1].label("the real part kept, the vector part negated (unit q: q·(a − b) = 1)");
-        cols[2].label(RichText::new("Polar: −α about u = α about −u").strong());
-        let u = inv.axis.to_array().map(|c| fixed(c, 4));
-        cols[2].monospace(format!("u = ({}, {}, {})", u[0], u[1], u[2]));
-        cols[2].monospace(format!(
-            "half-angle α = {}°",
-            fixed(inv.half_angle.to_degrees(), 3)
-        ));
-        let [by_angle, _] = inv.polar_forms();
-        cols[2].monospace(format!("e^(u(−α)) = {}", quat(by_angle)));
-        cols[2].label(format!(
-            "turns by −2α = {}° about u, the same as 2α = {}° about −u",
-            fixed(-2.0 * inv.half_angle.to_degrees(), 3),
-            fixed(2.0 * inv.half_angle.to_degrees(), 3)
-        ));
-    });
+    // Three columns where they fit, else one under another: squeezed columns print a matrix
+    // grid over the next column.
+    let part = |ui: &mut egui::Ui, k: usize| match k {
+        0 => {
+            ui.label(RichText::new("Matrix: M⁻¹ = Mᵀ").strong());
+            common::matrix_grid(ui, "notes inv m", m);
+            ui.label("transposed:");
+            common::matrix_grid(ui, "notes inv mt", inv.transpose);
+        }
+        1 => {
+            ui.label(RichText::new("Quaternion: q⁻¹ = a − b").strong());
+            ui.monospace(format!("q   = {}", quat(r.wxyz())));
+            ui.monospace(format!("q⁻¹ = {}", quat(inv.conjugate)));
+            ui.label("the real part kept, the vector part negated (unit q: q·(a − b) = 1)");
+        }
+        _ => {
+            ui.label(RichText::new("Polar: −α about u = α about −u").strong());
+            let u = inv.axis.to_array().map(|c| fixed(c, 4));
+            ui.monospace(format!("u = ({}, {}, {})", u[0], u[1], u[2]));
+            ui.monospace(format!(
+                "half-angle α = {}°",
+                fixed(inv.half_angle.to_degrees(), 3)
+            ));
+            let [by_angle, _] = inv.polar_forms();
+            ui.monospace(format!("e^(u(−α)) = {}", quat(by_angle)));
+            ui.label(format!(
+                "turns by −2α = {}° about u, the same as 2α = {}° about −u",
+                fixed(-2.0 * inv.half_angle.to_degrees(), 3),
+                fixed(2.0 * inv.half_angle.to_degrees(), 3)
+            ));
+        }
+    };
+    if ui.available_width() >= 3.0 * COLUMN_W {
+        ui.columns(3, |cols| {
+            for (k, col) in cols.iter_mut().enumerate() {
+                part(col, k);
+            }
+        });
+    } else {
+        for k in 0..3 {
+            part(ui, k);
+            ui.separator();
+        }
+    }
 }
+
+/// The width a column needs for a 3×3 matrix grid or a quaternion in monospace (points).
+const COLUMN_W: f32 = 330.0;
 
 pub fn views(state: &AppState) -> Vec<(String, SceneDesc)> {
     let r = state.world_from_body();

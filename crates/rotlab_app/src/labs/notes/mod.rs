@@ -172,13 +172,14 @@ fn page(ui: &mut egui::Ui, rect: Rect, section: Section, body: impl FnOnce(&mut 
             .max_rect(rect.shrink(8.0))
             .layout(egui::Layout::top_down(egui::Align::Min)),
     );
-    egui::ScrollArea::both()
+    let out = egui::ScrollArea::both()
         .id_salt(("notes page scroll", section.title()))
         .auto_shrink([false, false])
         .show(&mut child, |ui| {
             ui.label(RichText::new(section.title()).heading().strong());
             body(ui);
         });
+    crate::layout_probe::scrolled(ui.ctx(), out.inner_rect, true);
 }
 
 /// A body in a view with no gimbal, for side-by-side comparisons.

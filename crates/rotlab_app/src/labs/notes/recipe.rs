@@ -75,11 +75,18 @@ pub fn page(ui: &mut egui::Ui, state: &AppState) {
     let steps = recipe(m);
     ui.monospace(format!("m31 = −sin β = {}", fixed(steps.m31, 6)));
     if let Some(tries) = steps.tries {
-        ui.columns(2, |cols| {
+        // Side by side where they fit, else one under the other.
+        if ui.available_width() >= 2.0 * TRY_W {
+            ui.columns(2, |cols| {
+                for (k, t) in tries.iter().enumerate() {
+                    one_try(&mut cols[k], m, k, t);
+                }
+            });
+        } else {
             for (k, t) in tries.iter().enumerate() {
-                one_try(&mut cols[k], m, k, t);
+                one_try(ui, m, k, t);
             }
-        });
+        }
         let [a, b] = tries;
         ui.label(format!(
             "Both tries pass the check: they are the two solutions. The second is \
@@ -129,3 +136,6 @@ pub fn views(state: &AppState) -> Vec<(String, SceneDesc)> {
     })
     .collect()
 }
+
+/// The width one try's lines need in monospace (points).
+const TRY_W: f32 = 300.0;

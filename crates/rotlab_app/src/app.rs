@@ -29,6 +29,9 @@ const DRAWER_WIDTH: f32 = 1100.0;
 /// the rest, at least 40 % of the screen.
 const DRAWER_MAX_HEIGHT: f32 = 0.5;
 
+/// The share of the width a drawer beside the scene takes at most.
+const DRAWER_MAX_WIDTH: f32 = 0.4;
+
 /// What the drawer of a lab (see [`DRAWER_WIDTH`]) shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 enum DrawerTab {
@@ -498,9 +501,12 @@ impl RotlabApp {
                 .default_size(max)
                 .max_size(max)
         } else {
+            // The scene keeps most of the width too (a wide read-out must not widen the drawer).
+            let max = ui.available_width() * DRAWER_MAX_WIDTH;
             egui::Panel::right("drawer")
                 .resizable(!closed)
-                .default_size(320.0)
+                .default_size(320.0_f32.min(max))
+                .max_size(max)
         };
         panel.frame(frame).show(ui, |ui| {
             scene::over_backdrop(ui, |ui| {
@@ -516,7 +522,7 @@ impl RotlabApp {
                         return;
                     }
                     ui.selectable_value(&mut self.drawer, DrawerTab::Lab, "Lab controls");
-                    ui.selectable_value(&mut self.drawer, DrawerTab::Views, "Views");
+                    ui.selectable_value(&mut self.drawer, DrawerTab::Views, "Rotation views");
                     if ui
                         .button("Hide controls")
                         .on_hover_text("give the scene the whole room")

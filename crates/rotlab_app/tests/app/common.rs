@@ -138,6 +138,30 @@ pub fn app_unrendered(fragment: &str, size: [f32; 2]) -> Harness<'static, Rotlab
     harness
 }
 
+/// The whole app unrendered (see [`app_unrendered`]) as a 1280×720 page in lecture mode shows
+/// it: 914×514 points at 1.4× zoom. (The harness takes its size in points and, depending on the
+/// frames run, divides it by the zoom or not: the window is sized so that the result is right,
+/// and checked.)
+pub fn app_lecture_1280x720(fragment: &str) -> Harness<'static, RotlabApp> {
+    let fragment = format!("{fragment}&lecture=1");
+    let points = egui::vec2(1280.0, 720.0) / 1.4;
+    let mut harness = app_unrendered(&fragment, [1280.0, 720.0]);
+    if harness.ctx.content_rect().width() > points.x + 1.0 {
+        harness = app_unrendered(&fragment, points.into());
+    }
+    assert_lecture_1280x720(&harness);
+    harness
+}
+
+/// The window is 1280×720 pixels in lecture mode (914×514 points).
+pub fn assert_lecture_1280x720(harness: &Harness<'_, RotlabApp>) {
+    let size = harness.ctx.content_rect().size();
+    assert!(
+        (size - egui::vec2(1280.0, 720.0) / 1.4).length() < 1.0,
+        "the window is {size:?} points"
+    );
+}
+
 /// One text painted in the last frame: its string, the rectangle of its glyphs (points) and the
 /// rectangle it was clipped to.
 #[derive(Clone, Debug)]

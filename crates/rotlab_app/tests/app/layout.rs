@@ -8,18 +8,21 @@
 //! | states | sizes (points) | theme |
 //! |---|---|---|
 //! | the plain page, every lab, every tour step | 1280×720, 1920×1080, 390×844 | dark |
-//! | the plain page, every lab, every tour step, lecture mode | 1280×720 | dark |
+//! | the plain page, every lab, every tour step, lecture mode | 1280×720 (914×514 points) | dark |
 //! | the plain page, the interp, 2d and euler labs, the tour's first steps | 1280×720 | light |
 //!
 //! The windows are laid out without a GPU (`app_unrendered`): the layout and the shapes are those
 //! of a rendered frame, and the module runs in a fraction of the time.
 
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
 use rotlab_app::RotlabApp;
 use rotlab_app::layout_probe::Viewport;
 use rotlab_app::state::LabKind;
 
-use crate::common::{PaintedText, app_unrendered, label_text, painted_texts, settle};
+use crate::common::{
+    PaintedText, app_lecture_1280x720, app_unrendered, label_text, painted_texts, settle,
+};
 
 /// How far (points) a text may reach past its clip rectangle or into another text: antialiasing
 /// and rounding, not a visible cut.
@@ -31,6 +34,9 @@ const VIEWPORT_MARGIN: f32 = 10.0;
 const LAPTOP: [f32; 2] = [1280.0, 720.0];
 const WIDE: [f32; 2] = [1920.0, 1080.0];
 const PHONE: [f32; 2] = [390.0, 844.0];
+/// 1280×720 pixels in lecture mode (1.4× zoom) are 914×514 points. The harness keeps egui's zoom
+/// at 1, so lecture mode is tested in a window of that many points.
+const LECTURE: [f32; 2] = [1280.0 / 1.4, 720.0 / 1.4];
 
 /// What is wrong with the last frame's texts, one line each, prefixed with `state`.
 fn problems(harness: &Harness<'_, RotlabApp>, state: &str) -> Vec<String> {
@@ -115,7 +121,11 @@ fn labs_at(size: [f32; 2], extra: &str, labs: &[Option<LabKind>], light: bool) -
     let mut found = Vec::new();
     for lab in labs {
         let name = lab.map_or("none", LabKind::name);
-        let mut harness = app_unrendered(&format!("lab={name}{extra}"), size);
+        let mut harness = if size == LECTURE {
+            app_lecture_1280x720(&format!("lab={name}"))
+        } else {
+            app_unrendered(&format!("lab={name}{extra}"), size)
+        };
         if light {
             harness.state_mut().dark = false;
             settle(&mut harness);
@@ -132,7 +142,11 @@ fn labs_at(size: [f32; 2], extra: &str, labs: &[Option<LabKind>], light: bool) -
 
 /// The problems of the tour's steps (all, or the first `limit`) in a window of `size`.
 fn tour_at(size: [f32; 2], extra: &str, limit: usize, light: bool) -> Vec<String> {
-    let mut harness = app_unrendered(&format!("lab=tour{extra}"), size);
+    let mut harness = if size == LECTURE {
+        app_lecture_1280x720("lab=tour")
+    } else {
+        app_unrendered(&format!("lab=tour{extra}"), size)
+    };
     if light {
         harness.state_mut().dark = false;
         settle(&mut harness);
@@ -150,6 +164,9 @@ fn tour_at(size: [f32; 2], extra: &str, limit: usize, light: bool) -> Vec<String
             if light { " light" } else { "" }
         );
         found.extend(problems(&harness, &state));
+        if size == LECTURE {
+            crate::common::assert_lecture_1280x720(&harness);
+        }
         last = step;
         harness.key_press(egui::Key::N);
         settle(&mut harness);
@@ -220,7 +237,113 @@ fn layout_tour() {
     for size in [LAPTOP, WIDE, PHONE] {
         found.extend(tour_at(size, "", usize::MAX, false));
     }
-    found.extend(tour_at(LAPTOP, "&lecture=1", usize::MAX, false));
+    found.extend(tour_at(LECTURE, "&lecture=1", usize::MAX, false));
     found.extend(tour_at(LAPTOP, "", 4, true));
     assert_none(&found);
+}
+
+/// The rectangle of the first painted text containing `needle`.
+fn text_rect(harness: &Harness<'_, RotlabApp>, needle: &str) -> Option<egui::Rect> {
+    painted_texts(harness)
+        .into_iter()
+        .find(|t| t.text.contains(needle))
+        .map(|t| t.rect)
+}
+
+#[test]
+fn on_a_phone_the_scene_keeps_at_least_40_percent_of_the_height() {
+    for lab in every_lab_but_the_tour()
+        .into_iter()
+        .chain([Some(LabKind::Tour)])
+    {
+        let name = lab.map_or("none", LabKind::name);
+        let harness = app_unrendered(&format!("lab={name}"), PHONE);
+        let scene = harness.state().scene_rect();
+        assert!(
+            scene.height() >= 0.4 * PHONE[1],
+            "{name}: the scene is {scene:?}, {:.0} % of the height",
+            100.0 * scene.height() / PHONE[1]
+        );
+    }
+}
+
+#[test]
+fn where_space_is_short_a_labs_controls_and_the_views_share_a_drawer() {
+    for (fragment, size) in [("lab=interp", PHONE), ("lab=interp&lecture=1", LECTURE)] {
+        let mut harness = if size == LECTURE {
+            app_lecture_1280x720("lab=interp")
+        } else {
+            app_unrendered(fragment, size)
+        };
+        // The lab's controls first; the views one tab away, not a second panel.
+        assert!(crate::common::shows(&harness, "B α"), "{fragment}: lab controls");
+        assert!(!crate::common::shows(&harness, "Quaternion"), "{fragment}: no views panel");
+        let open = harness.state().scene_rect();
+        harness.get_by_label("Rotation views").click();
+        settle(&mut harness);
+        assert!(crate::common::shows(&harness, "Quaternion"), "{fragment}: the views tab");
+        assert!(!crate::common::shows(&harness, "B α"), "{fragment}: one tab at a time");
+        harness.get_by_label("Hide controls").click();
+        settle(&mut harness);
+        let hidden = harness.state().scene_rect();
+        assert!(
+            hidden.area() > open.area() * 1.3,
+            "{fragment}: hiding gives the scene the room: {open:?} → {hidden:?}"
+        );
+        harness.get_by_label("Show controls").click();
+        settle(&mut harness);
+        assert!(crate::common::shows(&harness, "B α"), "{fragment}: shown again");
+    }
+    // With room for both (1280×720 without lecture mode) they stay two panels.
+    let harness = app_unrendered("lab=interp", LAPTOP);
+    assert!(crate::common::shows(&harness, "B α") && crate::common::shows(&harness, "Quaternion"));
+}
+
+#[test]
+fn on_a_phone_the_lock_warning_sits_by_the_sliders() {
+    // The tour's gimbal-lock step, the views' tab: the sliders and the warning both on screen,
+    // the warning right under the last slider.
+    let mut harness = app_unrendered("lab=tour", PHONE);
+    for _ in 0..5 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    assert_eq!(label_text(&harness, "step "), "step 6 of 21");
+    harness.get_by_label("Rotation views").click();
+    settle(&mut harness);
+    let screen = harness.ctx.content_rect();
+    // The third slider's caption ("about z", "about X", …) is the last "about …".
+    let slider = painted_texts(&harness)
+        .into_iter()
+        .filter(|t| t.text.starts_with("about "))
+        .map(|t| t.rect)
+        .last()
+        .expect("the sliders' captions");
+    let warning = text_rect(&harness, "gimbal lock").expect("the lock warning");
+    assert!(screen.contains_rect(slider) && screen.contains_rect(warning));
+    assert!(
+        warning.min.y > slider.max.y && warning.min.y - slider.max.y < 40.0,
+        "slider {slider:?}, warning {warning:?}"
+    );
+}
+
+/// What a lecturer at 1280×720 in lecture mode and a student on a phone see: the tour's
+/// interpolation step, and its gimbal-lock step on the views' tab.
+#[test]
+fn drawer_snapshots() {
+    let mut harness = crate::common::app_with_size("lab=tour&lecture=1", LAPTOP);
+    for _ in 0..18 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    harness.snapshot("drawer_lecture_tour_interp");
+    let mut harness = crate::common::app_with_size("lab=tour", PHONE);
+    for _ in 0..5 {
+        harness.key_press(egui::Key::N);
+        settle(&mut harness);
+    }
+    harness.snapshot("drawer_phone_tour_lock");
+    harness.get_by_label("Rotation views").click();
+    settle(&mut harness);
+    harness.snapshot("drawer_phone_tour_lock_views");
 }

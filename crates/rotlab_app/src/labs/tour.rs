@@ -75,7 +75,7 @@ fn notes_matrix() -> Target {
     })
 }
 
-const STEPS: [Step; 21] = [
+const STEPS: [Step; 22] = [
     Step {
         title: "One rotation, every view",
         text: "rotlab shows one rotation at a time: as a 3×3 matrix, as three Euler angles and \
@@ -108,7 +108,7 @@ const STEPS: [Step; 21] = [
                (−sin θ, cos θ), or the unit complex number e^(iθ) acting by multiplication. \
                This is the notes' example: M_π/6 takes v = (1, 0) to (√3/2, 1/2) ≈ (0.87, 0.5). \
                Composing adds the angles, so rotations of the plane commute; the r slider goes \
-               off the unit circle, where r·e^(iθ) scales as well as turns. Press Space to play.",
+               off the unit circle, where r·e^(iθ) scales as well as turns. Play (or Space) runs it.",
         formula: "e^(iφ) e^(iθ) = e^(i(φ+θ))",
         convention: "xyz",
         rotation: || Target::Rotation(Rotation::elementary(Axis::Z, 30.0_f64.to_radians())),
@@ -195,7 +195,7 @@ const STEPS: [Step; 21] = [
         text: "Aircraft use intrinsic ZYX: yaw about the body's Z axis, then pitch about the \
                new Y, then roll about the newest X. Read about the fixed world axes, the same \
                product is extrinsic xyz, taken in the reverse order: both end in the same \
-               orientation. Press Space to play the three turns one at a time.",
+               orientation. Play (or Space) runs the three turns one at a time.",
         formula: "ZYX(a, b, c) = xyz(c, b, a) = Rz(a)·Ry(b)·Rx(c)",
         convention: "ZYX",
         rotation: || {
@@ -212,7 +212,7 @@ const STEPS: [Step; 21] = [
         text: "First T, then S: the composition's matrix is the product N·M of their \
                matrices, written in reverse order because the vector sits on the right. With T a quarter turn about x and S a quarter turn \
                about z the two orders end in different orientations. The inverse undoes the \
-               last step first. Press Space to play both orders.",
+               last step first. Play (or Space) runs both orders.",
         formula: "(S∘T)(v) = S(T(v)),  (S∘T)⁻¹ = T⁻¹∘S⁻¹",
         convention: "xyz",
         rotation: || {
@@ -307,7 +307,7 @@ const STEPS: [Step; 21] = [
         text: "Four ways from A to B. Slerp follows the great circle at constant speed; \
                interpolating the Euler angles as numbers takes a detour, and blending matrix \
                entries leaves the rotations midway (the determinant drops below 1). q and −q \
-               give the short and the long way round. Press Space to play.",
+               give the short and the long way round. Play (or Space) runs it.",
         formula: "slerp(½) = S∘A  with  S∘S = B∘A⁻¹",
         convention: "xyz",
         rotation: || degrees_xyz([150.0, 50.0, 120.0]),
@@ -318,8 +318,8 @@ const STEPS: [Step; 21] = [
         title: "Keyframes",
         text: "A smooth path through several keyframes: the squad spline passes through every \
                key with a continuous angular velocity, where piecewise slerp (grey) turns a \
-               corner at each key. Press Space to play; the Keyframes lab adds and removes \
-               keys.",
+               corner at each key. Play (or Space) runs it; the lab 'A smooth path through \
+               keyframes' adds and removes keys.",
         formula: "",
         convention: "xyz",
         rotation: || Target::Rotation(Rotation::IDENTITY),
@@ -338,6 +338,36 @@ const STEPS: [Step; 21] = [
         view: TourView::Lab(LabKind::Infer),
         setup: Setup::None,
     },
+    Step {
+        title: "Where to go next",
+        text: "That was the whole tour. Each lab below takes one idea further at your own pace: \
+               open it, turn the rotations yourself and watch the views follow. The panel on \
+               the left stays live in every lab, and the Lab menu (or the list below) brings \
+               you back here.",
+        formula: "",
+        convention: "xyz",
+        // The last step's rotation, kept: closing the tour changes nothing on screen.
+        rotation: || degrees_xyz([30.0, -20.0, 50.0]),
+        view: TourView::Scene,
+        setup: Setup::None,
+    },
+];
+
+/// The labs the closing step points to, in the order a course meets them (every lab but the tour).
+const NEXT_LABS: [LabKind; 13] = [
+    LabKind::TwoD,
+    LabKind::Euler,
+    LabKind::Compose,
+    LabKind::Apply,
+    LabKind::Notes,
+    LabKind::Sphere,
+    LabKind::Ball,
+    LabKind::Interp,
+    LabKind::Spline,
+    LabKind::Compare,
+    LabKind::Spin,
+    LabKind::Belt,
+    LabKind::Infer,
 ];
 
 /// The tour's state: the step shown.
@@ -426,6 +456,18 @@ impl TourLab {
             ui.label(step.text);
             if !step.formula.is_empty() {
                 ui.monospace(step.formula);
+            }
+            if self.step + 1 == n {
+                // The closing step: every lab, by name, one click away.
+                for lab in NEXT_LABS {
+                    if ui
+                        .link(lab.title())
+                        .on_hover_text(format!("open the lab (&lab={})", lab.name()))
+                        .clicked()
+                    {
+                        edit = Some(Edit::Lab(Some(lab)));
+                    }
+                }
             }
             if ui
                 .button("apply this step again")

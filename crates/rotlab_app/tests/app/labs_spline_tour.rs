@@ -154,7 +154,7 @@ fn convention(harness: &Harness<'_, RotlabApp>) -> EulerConvention {
 
 fn assert_step(harness: &Harness<'_, RotlabApp>, k: usize) {
     let shown = text(harness, "step ");
-    assert_eq!(shown, format!("step {k} of 21"));
+    assert_eq!(shown, format!("step {k} of 22"));
 }
 
 #[test]
@@ -350,13 +350,22 @@ fn labs_tour_snapshot() {
 fn tour_every_step_renders_and_n_stops_at_the_end() {
     // Every step's text and view is drawn (a glyph the fonts lack would panic here).
     let mut harness = app("lab=tour&lecture=1");
-    for k in 1..=21 {
+    for k in 1..=22 {
         assert_step(&harness, k);
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    assert_step(&harness, 21);
+    assert_step(&harness, 22);
+    // The closing step says where to go next: every lab by name, each a link that opens it.
+    assert_eq!(text(&harness, "Where to go"), "Where to go next");
+    for lab in rotlab_app::state::LabKind::ALL {
+        if lab != rotlab_app::state::LabKind::Tour {
+            assert!(common::shows(&harness, lab.title()), "{}", lab.title());
+        }
+    }
     harness.get_by_label("All steps").click();
+    settle(&mut harness);
+    harness.get_by_label("4. Euler angles").scroll_to_me();
     settle(&mut harness);
     harness.get_by_label("4. Euler angles").click();
     settle(&mut harness);
@@ -430,4 +439,17 @@ fn every_lab_opens_paused() {
             "{lab} must start paused (Space plays)"
         );
     }
+}
+
+#[test]
+fn the_tours_closing_step_opens_a_lab_by_name() {
+    let mut harness = app("lab=tour");
+    press_n(&mut harness, 21);
+    assert_step(&harness, 22);
+    harness.get_by_label("Rotations of the plane").click();
+    settle(&mut harness);
+    assert_eq!(
+        harness.state().state.lab(),
+        Some(rotlab_app::state::LabKind::TwoD)
+    );
 }

@@ -14,6 +14,7 @@
 //! The windows are laid out without a GPU (`app_unrendered`): the layout and the shapes are those
 //! of a rendered frame, and the module runs in a fraction of the time.
 
+use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use rotlab_app::RotlabApp;
@@ -242,14 +243,6 @@ fn layout_tour() {
     assert_none(&found);
 }
 
-/// The rectangle of the first painted text containing `needle`.
-fn text_rect(harness: &Harness<'_, RotlabApp>, needle: &str) -> Option<egui::Rect> {
-    painted_texts(harness)
-        .into_iter()
-        .find(|t| t.text.contains(needle))
-        .map(|t| t.rect)
-}
-
 #[test]
 fn on_a_phone_the_scene_keeps_at_least_40_percent_of_the_height() {
     for lab in every_lab_but_the_tour()
@@ -276,13 +269,25 @@ fn where_space_is_short_a_labs_controls_and_the_views_share_a_drawer() {
             app_unrendered(fragment, size)
         };
         // The lab's controls first; the views one tab away, not a second panel.
-        assert!(crate::common::shows(&harness, "B α"), "{fragment}: lab controls");
-        assert!(!crate::common::shows(&harness, "Quaternion"), "{fragment}: no views panel");
+        assert!(
+            crate::common::shows(&harness, "B α"),
+            "{fragment}: lab controls"
+        );
+        assert!(
+            !crate::common::shows(&harness, "Quaternion"),
+            "{fragment}: no views panel"
+        );
         let open = harness.state().scene_rect();
         harness.get_by_label("Rotation views").click();
         settle(&mut harness);
-        assert!(crate::common::shows(&harness, "Quaternion"), "{fragment}: the views tab");
-        assert!(!crate::common::shows(&harness, "B α"), "{fragment}: one tab at a time");
+        assert!(
+            crate::common::shows(&harness, "Quaternion"),
+            "{fragment}: the views tab"
+        );
+        assert!(
+            !crate::common::shows(&harness, "B α"),
+            "{fragment}: one tab at a time"
+        );
         harness.get_by_label("Hide controls").click();
         settle(&mut harness);
         let hidden = harness.state().scene_rect();
@@ -292,7 +297,10 @@ fn where_space_is_short_a_labs_controls_and_the_views_share_a_drawer() {
         );
         harness.get_by_label("Show controls").click();
         settle(&mut harness);
-        assert!(crate::common::shows(&harness, "B α"), "{fragment}: shown again");
+        assert!(
+            crate::common::shows(&harness, "B α"),
+            "{fragment}: shown again"
+        );
     }
     // With room for both (1280×720 without lecture mode) they stay two panels.
     let harness = app_unrendered("lab=interp", LAPTOP);
@@ -301,29 +309,39 @@ fn where_space_is_short_a_labs_controls_and_the_views_share_a_drawer() {
 
 #[test]
 fn on_a_phone_the_lock_warning_sits_by_the_sliders() {
-    // The tour's gimbal-lock step, the views' tab: the sliders and the warning both on screen,
-    // the warning right under the last slider.
+    // The tour's gimbal-lock step, the views' tab: the warning right under the last slider, and
+    // the three sliders and the warning fit in the drawer together (one scroll shows them all).
     let mut harness = app_unrendered("lab=tour", PHONE);
     for _ in 0..5 {
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    assert_eq!(label_text(&harness, "step "), "step 6 of 21");
+    assert_eq!(label_text(&harness, "step "), "step 6 of 22");
     harness.get_by_label("Rotation views").click();
     settle(&mut harness);
-    let screen = harness.ctx.content_rect();
-    // The third slider's caption ("about z", "about X", …) is the last "about …".
-    let slider = painted_texts(&harness)
-        .into_iter()
-        .filter(|t| t.text.starts_with("about "))
-        .map(|t| t.rect)
-        .last()
-        .expect("the sliders' captions");
-    let warning = text_rect(&harness, "gimbal lock").expect("the lock warning");
-    assert!(screen.contains_rect(slider) && screen.contains_rect(warning));
+    let slider = |name: &str| harness.get_by_role_and_label(Role::Slider, name).rect();
+    let (first, last) = (slider("α"), slider("γ"));
+    let warning = harness
+        .get_by(|n| {
+            n.label()
+                .or(n.value())
+                .is_some_and(|v| v.contains("gimbal lock"))
+        })
+        .rect();
     assert!(
-        warning.min.y > slider.max.y && warning.min.y - slider.max.y < 40.0,
-        "slider {slider:?}, warning {warning:?}"
+        warning.min.y > last.max.y && warning.min.y - last.max.y < 40.0,
+        "last slider {last:?}, warning {warning:?}"
+    );
+    let drawer = rotlab_app::layout_probe::viewports(&harness.ctx)
+        .into_iter()
+        .map(|v| v.rect)
+        .find(|r| r.min.y > PHONE[1] * 0.4)
+        .expect("the drawer's scrolled area");
+    assert!(
+        warning.max.y - first.min.y < drawer.height(),
+        "sliders and warning span {} points, the drawer shows {}",
+        warning.max.y - first.min.y,
+        drawer.height()
     );
 }
 
@@ -331,19 +349,25 @@ fn on_a_phone_the_lock_warning_sits_by_the_sliders() {
 /// interpolation step, and its gimbal-lock step on the views' tab.
 #[test]
 fn drawer_snapshots() {
+    let mut results = Vec::new();
     let mut harness = crate::common::app_with_size("lab=tour&lecture=1", LAPTOP);
     for _ in 0..18 {
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    harness.snapshot("drawer_lecture_tour_interp");
+    results.push(harness.try_snapshot("drawer_lecture_tour_interp"));
     let mut harness = crate::common::app_with_size("lab=tour", PHONE);
     for _ in 0..5 {
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    harness.snapshot("drawer_phone_tour_lock");
+    results.push(harness.try_snapshot("drawer_phone_tour_lock"));
     harness.get_by_label("Rotation views").click();
     settle(&mut harness);
-    harness.snapshot("drawer_phone_tour_lock_views");
+    results.push(harness.try_snapshot("drawer_phone_tour_lock_views"));
+    for result in results {
+        if let Err(e) = result {
+            panic!("{e}");
+        }
+    }
 }

@@ -1,5 +1,5 @@
 //! Where the scene's labels go on screen: a label that would cover one already placed moves beside
-//! it (see [`place_labels`]).
+//! it (see [`place_labels_among`]).
 
 /// Where each label's centre goes: at its anchor `(centre, size)` unless that would overlap a
 /// label placed before it (earlier labels win), else at the first of the nearby spots (above,

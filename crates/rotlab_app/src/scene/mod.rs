@@ -384,7 +384,7 @@ fn texts_id(rect: egui::Rect) -> egui::Id {
     egui::Id::unique("scene texts").with([r.min.x, r.min.y, r.max.x, r.max.y].map(f32::to_bits))
 }
 
-/// Notes `texts` (rectangles) as on the scene in `rect` in this pass (see [`texts_id`]).
+/// Notes `texts` (rectangles) as on the scene in `rect` in this pass, for one frame.
 pub fn note_texts(ctx: &egui::Context, rect: egui::Rect, texts: Vec<egui::Rect>) {
     let pass = ctx.cumulative_pass_nr();
     ctx.data_mut(|d| d.insert_temp(texts_id(rect), (pass, texts)));

@@ -79,7 +79,7 @@ impl PlaneLab {
 
     /// The notes §6 off the unit circle: the product term by term, scaling, the inverse.
     fn beyond_the_circle(&mut self, ui: &mut egui::Ui) {
-        ui.strong("Beyond the unit circle: z = r·e^(iθ)");
+        common::math::strong(ui, "Beyond the unit circle: z = r·e^(iθ)");
         ui.add(egui::Slider::new(&mut self.r, 0.2..=1.8).text("r"));
         let z = self.z();
         let (a, b) = (z.re, z.im);
@@ -105,10 +105,11 @@ impl PlaneLab {
         });
         let e = Complex::from_polar(1.0, self.player.t.to_radians());
         let inv = e.inverse().unwrap_or(e);
-        ui.monospace(format!(
-            "e^(−iθ) = {:.5} + {:.5}i = (e^(iθ))⁻¹",
-            inv.re, inv.im
-        ));
+        common::math::label(
+            ui,
+            &format!("e^(−iθ) = {:.5} + {:.5}i = (e^(iθ))⁻¹", inv.re, inv.im),
+            true,
+        );
         let one = e * inv;
         common::number(ui, "|e^(iθ)·e^(−iθ) − 1|", (one.re - 1.0).hypot(one.im));
         if let Some(zi) = z.inverse() {
@@ -147,7 +148,7 @@ impl PlaneLab {
                 theta.angle().to_degrees()
             ),
         );
-        ui.strong("M_θ = [[cos θ, −sin θ], [sin θ, cos θ]]");
+        common::math::strong(ui, "M_θ = [[cos θ, −sin θ], [sin θ, cos θ]]");
         egui::Grid::new("m2").num_columns(2).show(ui, |ui| {
             for row in 0..2 {
                 for col in 0..2 {
@@ -156,21 +157,27 @@ impl PlaneLab {
                 ui.end_row();
             }
         });
-        ui.monospace(format!("e^(iθ) = cos θ + i sin θ = {a:.5} + {b:.5}i"));
+        common::math::label(
+            ui,
+            &format!("e^(iθ) = cos θ + i sin θ = {a:.5} + {b:.5}i"),
+            true,
+        );
         let image = theta.apply(self.v);
-        ui.monospace(format!(
-            "M_θ v = ({:.4}, {:.4}) = e^(iθ)·v",
-            image.x, image.y
-        ));
+        common::math::label(
+            ui,
+            &format!("M_θ v = ({:.4}, {:.4}) = e^(iθ)·v", image.x, image.y),
+            true,
+        );
         ui.separator();
 
         ui.strong("Composing multiplies, so the angles add");
         let both = self.phi() * theta;
         let other = theta * self.phi();
         let (c, d) = both.complex();
-        ui.colored_label(
+        common::math::colored(
+            ui,
             COLORS[2],
-            format!(
+            &format!(
                 "e^(iφ)·e^(iθ) = {c:.5} + {d:.5}i = e^(i·{:.3}°)",
                 both.angle().to_degrees()
             ),
@@ -186,12 +193,20 @@ impl PlaneLab {
         ui.strong("The link to quaternions");
         let q = Rotation::elementary(Axis::Z, self.player.t.to_radians());
         let polar = q.polar();
-        ui.label("Turning space about z by θ is the quaternion e^(kθ/2) = cos(θ/2) + k sin(θ/2):");
+        common::math::label(
+            ui,
+            "Turning space about z by θ is the quaternion e^(kθ/2) = cos(θ/2) + k sin(θ/2):",
+            false,
+        );
         ui.monospace(format!("q = {}", common::quat_text(&q, 5)));
-        ui.monospace(format!(
-            "its polar angle is α = {:.3}° = θ/2: q·v·q⁻¹ turns by 2α, where e^(iθ)·v turns by θ.",
-            polar.half_angle.to_degrees()
-        ));
+        common::math::label(
+            ui,
+            &format!(
+                "its polar angle is α = {:.3}° = θ/2: q·v·q⁻¹ turns by 2α, where e^(iθ)·v turns by θ.",
+                polar.half_angle.to_degrees()
+            ),
+            true,
+        );
         let v3 = q.apply(DVec3::new(self.v.x, self.v.y, 0.0));
         common::number(
             ui,
@@ -365,7 +380,8 @@ impl PlaneLab {
         let galleys: Vec<_> = texts
             .into_iter()
             .map(|(at, align, text, font, color)| {
-                let galley = painter.layout_no_wrap(text, font, color);
+                let galley =
+                    painter.layout_job(common::math::job(&text, &font, color, f32::INFINITY));
                 let centre = align.anchor_size(at, galley.size()).center();
                 (centre, galley, color)
             })

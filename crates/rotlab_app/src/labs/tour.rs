@@ -11,6 +11,7 @@
 
 use rotlab_core::{Axis, DVec3, EulerConvention, Rotation};
 
+use super::common::math;
 use super::notes::Section;
 use crate::state::{Edit, GivenEuler, LabKind, Preset, Target};
 
@@ -452,10 +453,10 @@ impl TourLab {
         });
         ui.separator();
         if let Some(step) = STEPS.get(self.step) {
-            ui.label(egui::RichText::new(step.title).heading().strong());
-            ui.label(step.text);
+            math::heading(ui, step.title);
+            math::label(ui, step.text, false);
             if !step.formula.is_empty() {
-                ui.monospace(step.formula);
+                math::label(ui, step.formula, true);
             }
             if self.step + 1 == n {
                 // The closing step: every lab, by name, one click away.

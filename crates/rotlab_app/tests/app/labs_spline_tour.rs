@@ -289,7 +289,7 @@ fn tour_worked_examples() {
     // The step set the 2D lab's θ and v: its own panel shows them.
     harness.state_mut().set_fragment("lab=2d").expect("valid");
     settle(&mut harness);
-    assert!(common::shows(&harness, "M_θ v = (0.8660, 0.5000)"));
+    assert!(common::shows(&harness, "Mθ v = (0.8660, 0.5000)"));
     harness.state_mut().set_fragment("lab=tour").expect("valid");
     settle(&mut harness);
     assert_step(&harness, 3);

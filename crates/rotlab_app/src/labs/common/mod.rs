@@ -4,6 +4,7 @@
 
 mod ball;
 mod chart;
+pub mod math;
 mod player;
 mod views;
 mod widgets;

@@ -454,7 +454,12 @@ impl TourLab {
         ui.separator();
         if let Some(step) = STEPS.get(self.step) {
             math::heading(ui, step.title);
-            math::label(ui, step.text, false);
+            // Maths markup laid out, or the glossary's terms explained (hover or tap).
+            if step.text.contains(['^', '_']) {
+                math::label(ui, step.text, false);
+            } else {
+                crate::ui::glossary::text(ui, step.text, crate::ui::glossary::plain);
+            }
             if !step.formula.is_empty() {
                 math::label(ui, step.formula, true);
             }

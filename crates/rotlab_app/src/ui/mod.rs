@@ -11,6 +11,7 @@
 mod axis_angle;
 mod copy;
 mod euler;
+pub mod glossary;
 mod matrix;
 mod paste;
 mod quaternion;
@@ -177,9 +178,11 @@ pub fn panel(
         return;
     }
 
-    ui.label(
+    glossary::text(
+        ui,
         "One rotation, every way. Active, right-handed, acting on column vectors: v' = R v. \
          Edit any view; the others follow.",
+        glossary::plain,
     );
     for section in Section::ALL
         .into_iter()
@@ -483,7 +486,7 @@ fn angle_text(degrees: f64, radians: bool, decimals: usize) -> String {
 
 /// The line under a view's heading that says how to read it.
 fn caption(ui: &mut egui::Ui, text: &str) {
-    ui.label(RichText::new(text).weak());
+    glossary::text(ui, text, glossary::weak);
 }
 
 #[cfg(test)]

@@ -124,3 +124,94 @@ pub fn shows(harness: &Harness<'_, RotlabApp>, needle: &str) -> bool {
         .next()
         .is_some()
 }
+
+/// The whole app without a GPU (no wgpu: nothing is rendered, everything is laid out and
+/// painted into egui's shapes exactly as with one), `size` points, `fragment` applied. For tests
+/// that read the frame's shapes, where building a device per window would cost most of the time.
+pub fn app_unrendered(fragment: &str, size: [f32; 2]) -> Harness<'static, RotlabApp> {
+    let fragment = fragment.to_owned();
+    let mut harness = Harness::builder().with_size(size).build_eframe(move |cc| {
+        rotlab_app::layout_probe::enable(&cc.egui_ctx);
+        RotlabApp::new(cc, Some(&fragment))
+    });
+    settle(&mut harness);
+    harness
+}
+
+/// The whole app unrendered (see [`app_unrendered`]) as a 1280×720 page in lecture mode shows
+/// it: 914×514 points at 1.4× zoom. (The harness takes its size in points and, depending on the
+/// frames run, divides it by the zoom or not: the window is sized so that the result is right,
+/// and checked.)
+pub fn app_lecture_1280x720(fragment: &str) -> Harness<'static, RotlabApp> {
+    let fragment = format!("{fragment}&lecture=1");
+    let points = egui::vec2(1280.0, 720.0) / 1.4;
+    let mut harness = app_unrendered(&fragment, [1280.0, 720.0]);
+    if harness.ctx.content_rect().width() > points.x + 1.0 {
+        harness = app_unrendered(&fragment, points.into());
+    }
+    assert_lecture_1280x720(&harness);
+    harness
+}
+
+/// The window is 1280×720 pixels in lecture mode (914×514 points).
+pub fn assert_lecture_1280x720(harness: &Harness<'_, RotlabApp>) {
+    let size = harness.ctx.content_rect().size();
+    assert!(
+        (size - egui::vec2(1280.0, 720.0) / 1.4).length() < 1.0,
+        "the window is {size:?} points"
+    );
+}
+
+/// One text painted in the last frame: its string, the rectangle of its glyphs (points) and the
+/// rectangle it was clipped to.
+#[derive(Clone, Debug)]
+pub struct PaintedText {
+    pub text: String,
+    pub rect: egui::Rect,
+    pub clip: egui::Rect,
+}
+
+/// Every text painted in the last frame, widgets' and painter-drawn alike (scene labels, chart
+/// legends), in paint order. A galley painted twice (a label's shadow under it) counts once;
+/// blank galleys (no glyphs) are left out.
+pub fn painted_texts(harness: &Harness<'_, RotlabApp>) -> Vec<PaintedText> {
+    fn walk(
+        shape: &egui::Shape,
+        clip: egui::Rect,
+        seen: &mut Vec<(*const egui::Galley, egui::Pos2)>,
+        out: &mut Vec<PaintedText>,
+    ) {
+        match shape {
+            egui::Shape::Vec(shapes) => {
+                for s in shapes {
+                    walk(s, clip, seen, out);
+                }
+            }
+            egui::Shape::Text(t) => {
+                let ptr = std::sync::Arc::as_ptr(&t.galley);
+                let rect = t.visual_bounding_rect();
+                // A shadow is the same galley a point or so from the text; the same galley
+                // elsewhere is another label with the same text (egui caches galleys).
+                let shadow = seen
+                    .iter()
+                    .any(|&(p, at)| p == ptr && (at - t.pos).length() <= 2.0);
+                if shadow || !rect.is_positive() || t.galley.text().trim().is_empty() {
+                    return;
+                }
+                seen.push((ptr, t.pos));
+                out.push(PaintedText {
+                    text: t.galley.text().to_owned(),
+                    rect,
+                    clip,
+                });
+            }
+            _ => {}
+        }
+    }
+    let mut seen = Vec::new();
+    let mut out = Vec::new();
+    for clipped in &harness.output().shapes {
+        walk(&clipped.shape, clipped.clip_rect, &mut seen, &mut out);
+    }
+    out
+}

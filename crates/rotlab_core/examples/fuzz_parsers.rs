@@ -1,4 +1,5 @@
-//! Throws a million arbitrary strings at every text parser and counts panics.
+//! Throws a million arbitrary strings at every text parser (the series parser included) and
+//! counts panics.
 //!
 //! `cargo run --release -p rotlab_core --example fuzz_parsers [cases] [seed]`
 //!
@@ -13,6 +14,16 @@ use rotlab_core::text::{QuatOrder, parse_fragment, parse_matrix, parse_numbers, 
 use rotlab_core::{EulerConvention, SplitMix64};
 
 const PIECES: &[&str] = &[
+    "\n",
+    "\t",
+    "{\"t\":",
+    "[",
+    "]",
+    "}",
+    "time_ms,qx,qy,qz,qw\n",
+    "roll_deg",
+    "r11",
+    ";",
     "q=",
     "m=",
     "euler=",
@@ -82,6 +93,7 @@ fn exercise(s: &str) {
     let _ = parse_quaternion(s, QuatOrder::Xyzw);
     let _ = parse_matrix(s);
     let _ = EulerConvention::parse(s);
+    let _ = rotlab_core::series::parse(s, None);
 }
 
 fn main() {

@@ -137,6 +137,7 @@ pub mod notes;
 mod random;
 mod rotation;
 mod rotation2;
+pub mod series;
 pub mod space;
 pub mod text;
 

@@ -6,6 +6,7 @@
 //   rotlab.handles()          [{ id, x, y }]: a point (CSS pixels) on every grabbable handle shown now
 //   rotlab.identify(n, e)     every reading of the pasted numbers n reproducing what was expected e, best first
 //   rotlab.project([x,y,z])   [x, y] CSS pixels of a world point in the main scene (null if behind the camera)
+//   rotlab.loadSeries(t, o)   reads a recorded orientation series into the series lab; null, else an error string
 // The live region #rotlab_live says `rotlab.state().describe` to screen readers (throttled, below).
 // A parent page (rotlab in an iframe) uses the same API through postMessage; see README "Embedding".
 import init, { WebHandle } from './pkg/rotlab.js';
@@ -142,6 +143,14 @@ window.rotlab = Object.freeze({
     const json = handle.identify_json(numbers, expected);
     const result = JSON.parse(json);
     return Array.isArray(result) ? result : result.error;
+  },
+  loadSeries(text, options) {
+    if (!handle) return 'rotlab is not running yet (wait for rotlab.ready)';
+    if (typeof text !== 'string') return 'rotlab.loadSeries expects the text of a recording (CSV, TSV, columns or JSON lines)';
+    if (options !== undefined && options !== null && (typeof options !== 'object' || Array.isArray(options))) {
+      return "rotlab.loadSeries expects options as an object, e.g. { quaternion: 'xyzw' }";
+    }
+    return handle.load_series(text, options == null ? '' : JSON.stringify(options)) ?? null;
   },
   set(text) {
     if (!handle) return 'rotlab is not running yet (wait for rotlab.ready)';

@@ -124,7 +124,25 @@ impl RotlabApp {
     /// What is wrong with the fragment, in words.
     pub fn set_fragment(&mut self, fragment: &str) -> Result<(), FragmentError> {
         let edits = AppState::fragment_edits(fragment)?;
+        if self.labs.series_info().is_none()
+            && edits.iter().any(|e| matches!(e, Edit::SeriesTime(_)))
+        {
+            return Err(FragmentError::Option(
+                "t: no recording is loaded (rotlab.loadSeries, or drop a file on the page)"
+                    .to_owned(),
+            ));
+        }
         self.apply_all(edits);
+        Ok(())
+    }
+
+    /// `rotlab.loadSeries(text, options)`: reads the recording now and opens the series lab.
+    ///
+    /// # Errors
+    /// What could not be read, in words (nothing changes).
+    pub fn load_series(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
+        self.labs.load_series(text, options)?;
+        self.apply_all([Edit::Lab(Some(LabKind::Series))]);
         Ok(())
     }
 
@@ -201,6 +219,11 @@ impl RotlabApp {
     fn apply_all(&mut self, edits: impl IntoIterator<Item = Edit>) {
         let mut any = false;
         for edit in edits {
+            if let Edit::SeriesTime(t) = edit {
+                self.labs.set_series_time(t);
+                any = true;
+                continue;
+            }
             // A lab opened without a rotation of its own (the menu, `lab=tour`) sets its preset
             // right after, in the same frame.
             let opened = match edit {
@@ -241,6 +264,7 @@ impl RotlabApp {
                 camera,
                 msaa: self.msaa_samples,
                 welcome: self.welcome,
+                series: self.labs.series_info(),
             },
         )
     }
@@ -500,6 +524,9 @@ impl eframe::App for RotlabApp {
 
         for command in commands {
             self.run(command, &mut edits);
+        }
+        if self.labs.take_dropped(ui.ctx()) {
+            edits.push(Edit::Lab(Some(LabKind::Series)));
         }
         self.apply_all(edits.take());
         if let Some(pending) = &self.screenshot {

@@ -115,6 +115,18 @@ impl WebHandle {
         }
     }
 
+    /// `rotlab.loadSeries(text, options)`: `options` is the JSON of the options object (empty:
+    /// none). `None` on success, else the error message (the loaded recording is unchanged).
+    #[must_use]
+    pub fn load_series(&self, text: &str, options: &str) -> Option<String> {
+        match self.runner.app_mut::<RotlabApp>() {
+            Some(mut app) => app
+                .load_series(text, Some(options).filter(|o| !o.is_empty()))
+                .err(),
+            None => Some("rotlab is not running yet (wait for rotlab.ready)".to_owned()),
+        }
+    }
+
     /// A `hashchange`: applies the fragment and shows any error in the panel.
     pub fn hash_changed(&self, fragment: &str) {
         if let Some(mut app) = self.runner.app_mut::<RotlabApp>() {

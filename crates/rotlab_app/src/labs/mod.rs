@@ -22,6 +22,7 @@ mod infer;
 mod interp;
 mod notes;
 mod plane;
+mod series;
 mod sphere;
 mod spin;
 mod spline;
@@ -29,6 +30,7 @@ mod tour;
 
 use crate::command::Command;
 use crate::scene::OrbitCamera;
+use crate::state::api::SeriesSummary;
 use crate::state::{AppState, Edit, Edits, LabKind};
 
 /// The transient state of every lab (sliders, keyframes, play position). Not persisted.
@@ -48,6 +50,7 @@ pub struct Labs {
     spin: spin::SpinLab,
     belt: belt::BeltLab,
     notes: notes::NotesLab,
+    series: series::SeriesLab,
     /// The lab whose controls were drawn last, the context, and that pass's number: a lab that
     /// is closed (or was switched away from) stops animating without being told.
     shown: Option<(LabKind, egui::Context, u64)>,
@@ -71,6 +74,7 @@ impl Labs {
             LabKind::Spin => self.spin.controls(ui, state),
             LabKind::Belt => self.belt.controls(ui),
             LabKind::Notes => self.notes.controls(ui, state),
+            LabKind::Series => self.series.controls(ui, state),
             LabKind::Tour => {
                 let mut edit = self.tour.controls(ui);
                 self.sync_tour();
@@ -123,6 +127,7 @@ impl Labs {
             LabKind::Spin => self.spin.scene(ui, camera, state),
             LabKind::Belt => self.belt.scene(ui),
             LabKind::Notes => self.notes.scene(ui, camera, state),
+            LabKind::Series => self.series.scene(ui, camera, state),
             LabKind::Tour => {
                 self.sync_tour();
                 return match self.tour.view() {
@@ -191,6 +196,7 @@ impl Labs {
             LabKind::Ball => Some(&mut self.ball.player),
             LabKind::Spin => Some(&mut self.spin.player),
             LabKind::Belt => Some(&mut self.belt.player),
+            LabKind::Series => Some(&mut self.series.player),
             LabKind::Tour => match self.tour.view() {
                 tour::TourView::Lab(inner) if inner != LabKind::Tour => self.player_mut(inner),
                 _ => None,
@@ -223,9 +229,37 @@ impl Labs {
             LabKind::Ball => self.ball.player.playing,
             LabKind::Spin => self.spin.player.playing,
             LabKind::Belt => self.belt.player.playing,
+            LabKind::Series => self.series.busy(),
             LabKind::Tour => matches!(self.tour.view(),
                 tour::TourView::Lab(inner) if inner != LabKind::Tour && self.playing(inner)),
             LabKind::Apply | LabKind::Infer | LabKind::Compare | LabKind::Notes => false,
         }
+    }
+}
+
+/// The series lab's recording, reached from the app (the JS API, `&t=`, a dropped file).
+impl Labs {
+    /// `rotlab.state().series`: rows, duration and scrubber, if a recording is loaded.
+    #[must_use]
+    pub fn series_info(&self) -> Option<SeriesSummary> {
+        self.series.info()
+    }
+
+    /// `rotlab.loadSeries(text, options)`: reads the whole text now.
+    ///
+    /// # Errors
+    /// What could not be read, in words (the loaded recording is unchanged).
+    pub fn load_series(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
+        self.series.load_now(text, options)
+    }
+
+    /// `&t=`: moves the series lab's scrubber (seconds from the first row).
+    pub fn set_series_time(&mut self, t: f64) {
+        self.series.set_time(t);
+    }
+
+    /// Takes a file dropped on the page this frame into the series lab; whether there was one.
+    pub fn take_dropped(&mut self, ctx: &egui::Context) -> bool {
+        self.series.take_dropped(ctx)
     }
 }

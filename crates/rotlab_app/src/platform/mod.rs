@@ -41,3 +41,46 @@ pub fn remember_visit() {
 pub fn share_link(fragment: &str) -> String {
     imp::share_link(fragment)
 }
+
+/// Saves `text` as the file `name`: in the working directory (native) or as a browser download.
+pub fn save_text(text: &str, name: &str) {
+    imp::save_text(text, name);
+}
+
+/// Whether the browser offers `DeviceOrientationEvent` (native: never).
+#[must_use]
+pub fn device_available() -> bool {
+    imp::device_available()
+}
+
+/// Starts listening to the device's orientation; on iOS first asks for permission (call it from
+/// a click: Safari asks only then).
+pub fn device_start() {
+    imp::device_start();
+}
+
+/// Stops listening to the device's orientation.
+pub fn device_stop() {
+    imp::device_stop();
+}
+
+/// The newest `deviceorientation` reading (alpha, beta, gamma in degrees) not yet taken.
+#[must_use]
+pub fn device_take() -> Option<[f64; 3]> {
+    imp::device_take()
+}
+
+/// Why the device's orientation is not coming (permission refused, no sensor), if known.
+#[must_use]
+pub fn device_error() -> Option<String> {
+    imp::device_error()
+}
+
+/// Reads a file dropped on the window and calls `done` with its bytes: at once natively, once
+/// the browser has read it on the web.
+pub fn read_dropped(
+    file: &egui::DroppedFileHandle,
+    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+) {
+    imp::read_dropped(file, done);
+}

@@ -50,3 +50,33 @@ pub fn toggle_fullscreen(ctx: &egui::Context) {
 pub fn share_link(fragment: &str) -> String {
     format!("#{fragment}")
 }
+
+pub fn save_text(text: &str, name: &str) {
+    if let Err(e) = std::fs::write(name, text) {
+        log::warn!("could not write {name}: {e}");
+    }
+}
+
+/// A native window has no `DeviceOrientationEvent`.
+pub fn device_available() -> bool {
+    false
+}
+
+pub fn device_start() {}
+
+pub fn device_stop() {}
+
+pub fn device_take() -> Option<[f64; 3]> {
+    None
+}
+
+pub fn device_error() -> Option<String> {
+    None
+}
+
+pub fn read_dropped(
+    file: &egui::DroppedFileHandle,
+    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+) {
+    done(file.bytes());
+}

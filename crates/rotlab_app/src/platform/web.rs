@@ -46,6 +46,116 @@ extern "C" {
     fn rotlab_remember_visit();
 }
 
+/// A text download and the device's orientation (`deviceorientation` events, with iOS's
+/// permission request; <https://www.w3.org/TR/orientation-event/>). The latest reading waits in
+/// `window.__rotlab_device` until the app takes it.
+#[wasm_bindgen(inline_js = r#"
+export function rotlab_download_text(text, name, mime) {
+  const link = document.createElement('a');
+  link.href = URL.createObjectURL(new Blob([text], { type: mime }));
+  link.download = name;
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+}
+function device() {
+  if (!window.__rotlab_device) {
+    window.__rotlab_device = { latest: null, fresh: false, error: null, listener: null };
+  }
+  return window.__rotlab_device;
+}
+export function rotlab_device_available() {
+  return typeof window.DeviceOrientationEvent !== 'undefined';
+}
+export function rotlab_device_start() {
+  const state = device();
+  state.error = null;
+  const listen = () => {
+    if (state.listener) return;
+    state.listener = (event) => {
+      if (event.alpha === null && event.beta === null && event.gamma === null) {
+        state.error = 'this device sends no orientation (no sensor)';
+        return;
+      }
+      state.latest = [event.alpha || 0, event.beta || 0, event.gamma || 0];
+      state.fresh = true;
+    };
+    window.addEventListener('deviceorientation', state.listener);
+  };
+  const E = window.DeviceOrientationEvent;
+  if (E && typeof E.requestPermission === 'function') {
+    E.requestPermission()
+      .then((answer) => {
+        if (answer === 'granted') listen();
+        else state.error = 'the browser did not allow motion and orientation access (' + answer + ')';
+      })
+      .catch((e) => { state.error = String((e && e.message) || e); });
+  } else {
+    listen();
+  }
+}
+export function rotlab_device_stop() {
+  const state = device();
+  if (state.listener) window.removeEventListener('deviceorientation', state.listener);
+  state.listener = null;
+  state.latest = null;
+  state.fresh = false;
+}
+export function rotlab_device_take() {
+  const state = device();
+  if (!state.fresh || !state.latest) return new Float64Array(0);
+  state.fresh = false;
+  return new Float64Array(state.latest);
+}
+export function rotlab_device_error() {
+  return device().error;
+}
+"#)]
+extern "C" {
+    fn rotlab_download_text(text: &str, name: &str, mime: &str);
+    fn rotlab_device_available() -> bool;
+    fn rotlab_device_start();
+    fn rotlab_device_stop();
+    fn rotlab_device_take() -> Vec<f64>;
+    fn rotlab_device_error() -> Option<String>;
+}
+
+pub fn read_dropped(
+    file: &egui::DroppedFileHandle,
+    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+) {
+    let file = std::sync::Arc::clone(file);
+    wasm_bindgen_futures::spawn_local(async move {
+        done(file.bytes_async().await);
+    });
+}
+
+pub fn save_text(text: &str, name: &str) {
+    rotlab_download_text(text, name, "text/csv");
+}
+
+pub fn device_available() -> bool {
+    rotlab_device_available()
+}
+
+pub fn device_start() {
+    rotlab_device_start();
+}
+
+pub fn device_stop() {
+    rotlab_device_stop();
+}
+
+pub fn device_take() -> Option<[f64; 3]> {
+    match rotlab_device_take()[..] {
+        [a, b, g] => Some([a, b, g]),
+        _ => None,
+    }
+}
+
+pub fn device_error() -> Option<String> {
+    rotlab_device_error()
+}
+
 /// Whether this browser has not opened rotlab before (no `rotlab.visited` in `localStorage`; a
 /// browser that refuses storage counts as a return visit, so the card never nags).
 pub fn first_visit() -> bool {

@@ -17,6 +17,19 @@ pub struct Surroundings<'a> {
     pub msaa: u32,
     /// The first visit's welcome card is shown.
     pub welcome: bool,
+    /// The series lab's recording, if one is loaded.
+    pub series: Option<SeriesSummary>,
+}
+
+/// `rotlab.state().series`: the loaded recording's rows, its duration and the scrubber.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SeriesSummary {
+    /// Rows read.
+    pub rows: usize,
+    /// Seconds from the first row to the last.
+    pub duration_s: f64,
+    /// The scrubber: seconds from the first row.
+    pub t: f64,
 }
 
 /// `rotlab.state()`, field for field as the README documents it (numbers with every digit;
@@ -42,6 +55,7 @@ struct ApiState<'a> {
     frame: &'static str,
     reading: &'static str,
     quat_convention: &'static str,
+    series: Option<SeriesSummary>,
 }
 
 /// The parts of the page shown (`&panel=`, `&axisangle=`, `&ghost=`).
@@ -117,6 +131,7 @@ pub fn state_json(state: &AppState, snapshot: &Snapshot, around: Surroundings<'_
         frame: state.worlds().frame.key(),
         reading: state.worlds().reading.key(),
         quat_convention: state.worlds().quat.key(),
+        series: around.series,
     };
     // Plain structs of numbers, strings and booleans: serialising them cannot fail.
     serde_json::to_string(&api).unwrap_or_default()
@@ -176,6 +191,7 @@ mod tests {
                 camera: [30.0, 20.0, 6.5],
                 msaa: 4,
                 welcome: false,
+                series: None,
             },
         );
         serde_json::from_str(&text).expect("valid JSON")
@@ -241,6 +257,7 @@ mod tests {
                 camera: [0.0; 3],
                 msaa: 1,
                 welcome: false,
+                series: None,
             },
         );
         assert!(text.contains(&format!("\"quaternion\":[{w:?},")), "{text}");

@@ -128,6 +128,9 @@ pub enum Edit {
     Reading(Reading),
     /// Write quaternions with Hamilton's or JPL's product (`&quat=`).
     QuatConvention(QuatProduct),
+    /// Move the series lab's scrubber to this many seconds from the first row (`&t=`). Not a
+    /// change of the state: the app hands it to the lab.
+    SeriesTime(f64),
 }
 
 /// The edits of one frame, in the order they were made. Views push; the app applies them all.

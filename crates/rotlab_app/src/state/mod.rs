@@ -202,6 +202,8 @@ impl AppState {
             Edit::Frame(frame) => self.worlds.frame = frame,
             Edit::Reading(reading) => self.worlds.reading = reading,
             Edit::QuatConvention(quat) => self.worlds.quat = quat,
+            // The series lab's clock, not the state's (the app gives it to the lab).
+            Edit::SeriesTime(_) => {}
         }
     }
 
@@ -264,7 +266,7 @@ impl AppState {
 
     /// Reads a URL fragment (`q=…`, `m=…`, `euler=SEQ,a,b,c`, `axis=…&angle=…`, `conv=SEQ`,
     /// `lab=NAME`, `lecture=0|1`, `views=…`, `embed=…`, `notation=…`, `frame=…`, `reading=…`,
-    /// `quat=…`; a leading `#` is allowed) into the edits
+    /// `quat=…`, `t=…`; a leading `#` is allowed) into the edits
     /// that carry it out: one [`Preset`] for the rotation, convention and lab, then the
     /// presentation keys. Everything is checked first, so a wrong fragment gives no edits.
     ///
@@ -304,6 +306,7 @@ impl AppState {
         edits.extend(options.frame.map(Edit::Frame));
         edits.extend(options.reading.map(Edit::Reading));
         edits.extend(options.quat.map(Edit::QuatConvention));
+        edits.extend(options.t.map(Edit::SeriesTime));
         Ok(edits)
     }
 
@@ -401,7 +404,7 @@ mod fuzz {
     use super::AppState;
     use rotlab_core::SplitMix64;
 
-    const PIECES: [&str; 54] = [
+    const PIECES: [&str; 55] = [
         "q=",
         "m=",
         "euler=",
@@ -456,6 +459,7 @@ mod fuzz {
         "[1, 2]",
         "notation=",
         "notes",
+        "t=",
     ];
 
     fn arbitrary(rng: &mut SplitMix64) -> String {

@@ -37,11 +37,13 @@ pub enum LabKind {
     Belt,
     /// `notes`: the notes' hand computations, section by section, on the current rotation.
     Notes,
+    /// `series`: a recorded orientation time series (or the device's own orientation) replayed.
+    Series,
 }
 
 impl LabKind {
     /// Every lab, in menu order.
-    pub const ALL: [LabKind; 14] = [
+    pub const ALL: [LabKind; 15] = [
         LabKind::Interp,
         LabKind::Spline,
         LabKind::Compose,
@@ -54,6 +56,7 @@ impl LabKind {
         LabKind::Compare,
         LabKind::Spin,
         LabKind::Belt,
+        LabKind::Series,
         LabKind::Tour,
         LabKind::Notes,
     ];
@@ -76,6 +79,7 @@ impl LabKind {
             LabKind::Spin => "spin",
             LabKind::Belt => "belt",
             LabKind::Notes => "notes",
+            LabKind::Series => "series",
         }
     }
 
@@ -97,6 +101,7 @@ impl LabKind {
             LabKind::Spin => "Angular velocity",
             LabKind::Belt => "The belt trick (720° is nothing)",
             LabKind::Notes => "The notes, worked by hand",
+            LabKind::Series => "Recorded orientation data",
         }
     }
 
@@ -190,6 +195,8 @@ pub(super) struct FragmentOptions {
     pub frame: Option<Frame>,
     pub reading: Option<Reading>,
     pub quat: Option<QuatProduct>,
+    /// `t=SECONDS`: the series lab's scrubber (seconds from the first row).
+    pub t: Option<f64>,
 }
 
 impl FragmentOptions {
@@ -248,6 +255,20 @@ impl FragmentOptions {
                         format!("quat: expected hamilton or jpl, got '{}'", clip(value))
                     })?);
                 }
+                "t" => {
+                    options.t = Some(
+                        value
+                            .parse::<f64>()
+                            .ok()
+                            .filter(|t| t.is_finite() && *t >= 0.0)
+                            .ok_or_else(|| {
+                                format!(
+                                    "t: expected a time in seconds (a number ≥ 0), got '{}'",
+                                    clip(value)
+                                )
+                            })?,
+                    );
+                }
                 "colors" => {
                     options.colors = Some(Setting(match value.as_str() {
                         "auto" => None,
@@ -264,7 +285,7 @@ impl FragmentOptions {
                 other => {
                     let Some(part) = Part::ALL.into_iter().find(|p| p.key() == other) else {
                         return Err(format!(
-                            "unknown key '{}' (expected q, m, euler, axis and angle, conv, lab, lecture, embed, views, notation, frame, reading, quat, panel, axisangle, ghost or colors)",
+                            "unknown key '{}' (expected q, m, euler, axis and angle, conv, lab, lecture, embed, views, notation, frame, reading, quat, t, panel, axisangle, ghost or colors)",
                             clip(other)
                         ));
                     };

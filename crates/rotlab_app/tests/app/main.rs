@@ -16,5 +16,6 @@ mod panel_snapshot;
 mod scene_handles;
 mod scene_input;
 mod scene_snapshot;
+mod series;
 mod views;
 mod worlds;

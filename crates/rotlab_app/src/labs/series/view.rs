@@ -1,0 +1,357 @@
+//! The series lab's central view: the body at the scrubber with trails of its axes' tips over
+//! the last seconds, and three charts over the whole recording (the Euler angles in the chosen
+//! convention, the quaternion components, |ω|) with the moments near gimbal lock shaded, the
+//! gaps marked and a cursor at the scrubber.
+
+use egui::{Color32, Pos2, Rect, Stroke, Vec2};
+use rotlab_core::{Axis, DVec3, Rotation};
+
+use super::{Derived, LOCK_WITHIN_DEGREES, SeriesLab};
+use crate::labs::common;
+use crate::palette;
+use crate::scene::{OrbitCamera, SceneDesc};
+use crate::state::AppState;
+
+/// Seconds of trail behind the body.
+const TRAIL_S: f64 = 3.0;
+/// Points per trail.
+const TRAIL_POINTS: u32 = 120;
+/// The body axes' drawn lengths (x′, y′, z′), where the trails are traced: the scene's own.
+const TIPS: [f64; 3] = [1.75, 1.55, 1.3];
+/// Columns (min/max pairs) a chart curve is reduced to.
+const BINS: usize = 400;
+
+impl SeriesLab {
+    pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
+        self.player.advance(ui);
+        let conv = state.convention();
+        let full = ui.available_rect_before_wrap();
+        let bare = |r: Rotation| SceneDesc {
+            show_axis_angle: false,
+            show_ghost: false,
+            grab_body: false,
+            ..SceneDesc::new(r, conv)
+        };
+        if self.device.on || self.loaded.is_none() {
+            let title = if self.device.on {
+                "this device's orientation (W3C alpha, beta, gamma)"
+            } else {
+                "no recording yet: drop a file, paste text or load an example"
+            };
+            common::view(
+                ui,
+                "series-body",
+                full,
+                camera,
+                &bare(state.world_from_body()),
+                title,
+                palette::LAB_TITLE,
+            );
+            return;
+        }
+        let Some(now) = self.now() else {
+            return;
+        };
+        let (top, charts) = common::split_rows(full, 0.52);
+        let t = self.player.t;
+        let overlay = common::view(
+            ui,
+            "series-body",
+            top,
+            camera,
+            &bare(now),
+            &format!(
+                "t = {t:.2} s; trails: the last {TRAIL_S} s of the nose (orange) and of y′, z′"
+            ),
+            palette::LAB_TITLE,
+        );
+        let Some(loaded) = &self.loaded else {
+            return;
+        };
+        let series = &loaded.import.series;
+        let t0 = series.time.first().copied().unwrap_or(0.0);
+        let safe = palette::is_safe(ui.ctx());
+        let axis_colors = palette::axis_hex(safe).map(color);
+        for (k, axis) in Axis::ALL.into_iter().enumerate() {
+            let points: Vec<DVec3> = (0..=TRAIL_POINTS)
+                .filter_map(|i| {
+                    let s = t - TRAIL_S * (1.0 - f64::from(i) / f64::from(TRAIL_POINTS));
+                    (s >= 0.0)
+                        .then(|| series.rotation_at(t0 + s))
+                        .flatten()
+                        .map(|r| r.apply(axis.unit() * TIPS[k]))
+                })
+                .collect();
+            // The nose's trail in the nose's orange, thicker; y′ and z′ in their axis colours.
+            let (ink, width) = if k == 0 {
+                (color(palette::IMAGE_HEX), 3.0)
+            } else {
+                (axis_colors[k], 1.5)
+            };
+            overlay.path(&points, ink, width);
+        }
+        if let Some(d) = &loaded.derived {
+            self.charts(ui, charts, d, t0, &conv.name());
+        }
+    }
+
+    fn charts(&self, ui: &egui::Ui, rect: Rect, d: &Derived, t0: f64, conv: &str) {
+        let (a, rest) = common::split_rows(rect, 1.0 / 3.0);
+        let (b, c) = common::split_rows(rest, 0.5);
+        let time: Vec<f64> = d.cleaned.time.iter().map(|t| t - t0).collect();
+        let range = (0.0, self.player.end);
+        let locks: Vec<(f64, f64)> = d.locks.iter().map(|(s, e)| (s - t0, e - t0)).collect();
+        let gaps: Vec<(f64, f64)> = d
+            .report
+            .gaps
+            .gaps
+            .iter()
+            .map(|g| (g.start - t0, g.start - t0 + g.length.max(0.0)))
+            .collect();
+        let marks = Marks {
+            locks: &locks,
+            gaps: &gaps,
+            cursor: self.player.t,
+        };
+        let safe = palette::is_safe(ui.ctx());
+        let angle = palette::angle_hex(safe).map(color);
+        let names = rotlab_core::EulerConvention::ANGLE_NAMES;
+        let euler: Vec<Curve<'_>> = (0..3)
+            .map(|k| Curve {
+                name: names[k],
+                color: angle[k],
+                values: d.euler.iter().map(|e| f64::from(e[k])).collect(),
+            })
+            .collect();
+        chart(
+            ui,
+            a,
+            &format!(
+                "Euler angles {conv} (°); shaded: within {LOCK_WITHIN_DEGREES}° of gimbal lock"
+            ),
+            &time,
+            range,
+            &euler,
+            &marks,
+        );
+        let axis = palette::axis_hex(safe).map(color);
+        let comps: [Component; 4] = [
+            ("w", palette::LAB_CAPTION, |q| q.w),
+            ("x", axis[0], |q| q.x),
+            ("y", axis[1], |q| q.y),
+            ("z", axis[2], |q| q.z),
+        ];
+        let quat: Vec<Curve<'_>> = comps
+            .iter()
+            .map(|(name, color, f)| Curve {
+                name,
+                color: *color,
+                values: d.cleaned.quats.iter().map(f).collect(),
+            })
+            .collect();
+        chart(
+            ui,
+            b,
+            "quaternion w, x, y, z (as cleaned)",
+            &time,
+            range,
+            &quat,
+            &marks,
+        );
+        let speed = [Curve {
+            name: "|ω|",
+            color: palette::SPACE_OMEGA,
+            values: d.speed.iter().map(|&w| f64::from(w)).collect(),
+        }];
+        chart(
+            ui,
+            c,
+            "|ω| (°/s) over t (s); red: gaps in time",
+            &time,
+            range,
+            &speed,
+            &marks,
+        );
+    }
+}
+
+fn color(hex: u32) -> Color32 {
+    let [r, g, b] = [(hex >> 16) as u8, (hex >> 8) as u8, hex as u8];
+    Color32::from_rgb(r, g, b)
+}
+
+/// A quaternion component's name, colour and value.
+type Component = (&'static str, Color32, fn(&rotlab_core::DQuat) -> f64);
+
+struct Curve<'a> {
+    name: &'a str,
+    color: Color32,
+    values: Vec<f64>,
+}
+
+/// What every chart marks on its time axis.
+struct Marks<'a> {
+    locks: &'a [(f64, f64)],
+    gaps: &'a [(f64, f64)],
+    cursor: f64,
+}
+
+/// A chart of `curves` over `time` (seconds from the start), y scaled to the data, each curve
+/// reduced to [`BINS`] columns of its minimum and maximum (so a one-row spike still shows).
+fn chart(
+    ui: &egui::Ui,
+    rect: Rect,
+    title: &str,
+    time: &[f64],
+    (x0, x1): (f64, f64),
+    curves: &[Curve<'_>],
+    marks: &Marks<'_>,
+) {
+    let painter = ui.painter_at(rect);
+    let light = !ui.visuals().dark_mode;
+    let ink = |c: Color32| palette::on_theme(c, light);
+    painter.rect_filled(rect, 4.0, ink(palette::CHART_FILL));
+    let plot = Rect::from_min_max(
+        rect.min + Vec2::new(48.0, 22.0),
+        rect.max - Vec2::new(12.0, 18.0),
+    );
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in curves.iter().flat_map(|c| c.values.iter()) {
+        lo = lo.min(*v);
+        hi = hi.max(*v);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        return;
+    }
+    if hi - lo < 1e-9 {
+        hi += 1.0;
+        lo -= 1.0;
+    }
+    let pad = (hi - lo) * 0.05;
+    let (lo, hi) = (lo - pad, hi + pad);
+    let span = (x1 - x0).max(1e-12);
+    let to_x = |t: f64| plot.min.x + ((t - x0) / span) as f32 * plot.width();
+    let to_y = |v: f64| plot.max.y - ((v - lo) / (hi - lo)) as f32 * plot.height();
+    let shade = |spans: &[(f64, f64)], fill: Color32| {
+        for &(s, e) in spans {
+            let (a, b) = (to_x(s), to_x(e).max(to_x(s) + 2.0));
+            painter.rect_filled(
+                Rect::from_min_max(Pos2::new(a, plot.min.y), Pos2::new(b, plot.max.y)),
+                0.0,
+                fill,
+            );
+        }
+    };
+    shade(marks.locks, palette::GIMBAL_NEAR.gamma_multiply(0.35));
+    shade(
+        marks.gaps,
+        Color32::from_rgb(220, 60, 60).gamma_multiply(0.5),
+    );
+    let axis = Stroke::new(1.0, ink(palette::CHART_AXIS));
+    painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
+    painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
+    if lo < 0.0 && hi > 0.0 {
+        painter.line_segment(
+            [
+                Pos2::new(plot.min.x, to_y(0.0)),
+                Pos2::new(plot.max.x, to_y(0.0)),
+            ],
+            Stroke::new(0.5, ink(palette::CHART_AXIS)),
+        );
+    }
+    let small = egui::FontId::proportional(11.0);
+    let grey = ink(palette::CHART_TEXT);
+    painter.text(
+        rect.min + Vec2::new(8.0, 3.0),
+        egui::Align2::LEFT_TOP,
+        title,
+        egui::FontId::proportional(12.0),
+        ink(palette::LAB_TITLE),
+    );
+    for v in [lo + pad, hi - pad] {
+        painter.text(
+            Pos2::new(plot.min.x - 4.0, to_y(v)),
+            egui::Align2::RIGHT_CENTER,
+            format!("{v:.1}"),
+            small.clone(),
+            grey,
+        );
+    }
+    for k in 0..=4 {
+        let x = x0 + span * f64::from(k) / 4.0;
+        painter.text(
+            Pos2::new(to_x(x), plot.max.y + 2.0),
+            egui::Align2::CENTER_TOP,
+            format!("{x:.1}"),
+            small.clone(),
+            grey,
+        );
+    }
+    let mut legend_x = rect.max.x - 12.0;
+    for curve in curves.iter().rev() {
+        let color = ink(curve.color);
+        painter.add(egui::Shape::line(
+            binned(time, &curve.values, (x0, span))
+                .into_iter()
+                .map(|(t, v)| Pos2::new(to_x(t), to_y(v)))
+                .collect(),
+            Stroke::new(1.5, color),
+        ));
+        let galley = painter.layout_no_wrap(curve.name.to_owned(), small.clone(), color);
+        legend_x -= galley.size().x;
+        painter.galley(Pos2::new(legend_x, rect.min.y + 4.0), galley, color);
+        legend_x -= 12.0;
+    }
+    let c = to_x(marks.cursor);
+    painter.line_segment(
+        [Pos2::new(c, plot.min.y), Pos2::new(c, plot.max.y)],
+        Stroke::new(1.0, ink(palette::LAB_CAPTION)),
+    );
+}
+
+/// The points of a curve reduced to [`BINS`] columns: in each, the first, minimum, maximum and
+/// last value in time order, so spikes and jumps survive and the line stays continuous.
+fn binned(time: &[f64], values: &[f64], (x0, span): (f64, f64)) -> Vec<(f64, f64)> {
+    if values.len() <= BINS * 4 {
+        return time.iter().copied().zip(values.iter().copied()).collect();
+    }
+    let mut out = Vec::with_capacity(BINS * 4);
+    let mut bin = usize::MAX;
+    let (mut first, mut min, mut max, mut last) = ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0));
+    let flush = |out: &mut Vec<(f64, f64)>,
+                 f: (f64, f64),
+                 lo: (f64, f64),
+                 hi: (f64, f64),
+                 l: (f64, f64)| {
+        let (a, b) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
+        out.extend([f, a, b, l]);
+    };
+    for (&t, &v) in time.iter().zip(values) {
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "a bin index from a clamped fraction"
+        )]
+        let b = (((t - x0) / span).clamp(0.0, 1.0) * (BINS as f64 - 1.0)) as usize;
+        if b != bin {
+            if bin != usize::MAX {
+                flush(&mut out, first, min, max, last);
+            }
+            bin = b;
+            first = (t, v);
+            min = (t, v);
+            max = (t, v);
+        }
+        if v < min.1 {
+            min = (t, v);
+        }
+        if v > max.1 {
+            max = (t, v);
+        }
+        last = (t, v);
+    }
+    if bin != usize::MAX {
+        flush(&mut out, first, min, max, last);
+    }
+    out
+}

@@ -40,7 +40,7 @@ test('loadSeries by paste, state().series, t= scrubbing', async () => {
   await screenshot(page, 'series-aircraft-lock');
   assert.equal(await set(page, 't=-1'), "t: expected a time in seconds (a number ≥ 0), got '-1'");
   assert.equal((await state(page)).series.t, 4);
-  const xyzw = await page.evaluate(() => window.rotlab.loadSeries('0,0,0,0.6,0.8\n1,0,0,0,1\n', { quaternion: 'xyzw' }));
+  const xyzw = await page.evaluate(() => window.rotlab.loadSeries('0,0,0,0.6,0.8\n1,0,0,0,1\n', { quaternion: 'xyzw', time: 's' }));
   assert.equal(xyzw, null);
   assert.deepEqual((await state(page)).series, { rows: 2, duration_s: 1, t: 0 });
   assert.deepEqual(errors, []);

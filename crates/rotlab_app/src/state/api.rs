@@ -235,6 +235,7 @@ mod tests {
             "frame",
             "reading",
             "quat_convention",
+            "series",
         ];
         want.sort_unstable();
         let mut keys = keys;
@@ -243,6 +244,7 @@ mod tests {
         assert_eq!(v["euler"]["seq"], "xyz");
         assert_eq!(v["euler"]["degrees"][0], 30.0);
         assert_eq!(v["lab"], "2d");
+        assert_eq!(v["series"], serde_json::Value::Null, "no recording loaded");
         assert_eq!(v["embed"], serde_json::Value::Null);
         assert_eq!(v["gimbal_lock"]["locked"], false);
         assert_eq!(v["camera"]["distance"], 6.5);

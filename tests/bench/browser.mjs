@@ -3,6 +3,7 @@
 //
 //   ROTLAB_URL  rotlab's dist/ served on loopback     HELLO_URL  the bare eframe + wgpu page
 //   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
+//   BENCH_ONLY=series  only the 10⁶-row series load
 import { launch } from '../e2e/harness.mjs';
 
 const ROTLAB_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
@@ -217,11 +218,62 @@ function printTrace(prefix, { cpu, wall }) {
   console.log(`${prefix}frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
 }
 
+/// Loads a 10⁶-row recording (t,w,x,y,z: a turn about a tilted axis, 100 Hz) with
+/// rotlab.loadSeries, then draws the series lab once: the time of each and the wasm memory
+/// before and after (it only grows).
+async function seriesLoad(browser) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const errors = watch(page);
+    await page.goto(url(ROTLAB_URL));
+    await ready(page, errors);
+    const r = await page.evaluate(async () => {
+      const rows = 1_000_000;
+      const lines = ['t,w,x,y,z'];
+      for (let k = 0; k < rows; k++) {
+        const h = 0.005 * k;
+        const s = Math.sin(h);
+        lines.push(`${k / 100},${Math.cos(h)},${0.6 * s},${0},${0.8 * s}`);
+      }
+      const text = lines.join('\n');
+      const before = window.rotlab.wasmMemoryBytes();
+      const t0 = performance.now();
+      const error = window.rotlab.loadSeries(text);
+      const t1 = performance.now();
+      const frames = window.rotlab.frames();
+      await new Promise((done) => {
+        const wait = () => (window.rotlab.frames() > frames + 1 ? done() : requestAnimationFrame(wait));
+        requestAnimationFrame(wait);
+      });
+      const t2 = performance.now();
+      return {
+        error, bytes: text.length, load: t1 - t0, draw: t2 - t1, before,
+        after: window.rotlab.wasmMemoryBytes(), rows: window.rotlab.state().series?.rows,
+      };
+    });
+    if (r.error) throw new Error(`loadSeries: ${r.error}`);
+    console.log(`series_rows=${r.rows}`);
+    console.log(`series_mib=${(r.bytes / 1048576).toFixed(1)}`);
+    console.log(`series_load_ms=${r.load.toFixed(0)}`);
+    console.log(`series_first_frames_ms=${r.draw.toFixed(0)}`);
+    console.log(`series_wasm_mib_before=${(r.before / 1048576).toFixed(1)}`);
+    console.log(`series_wasm_mib_after=${(r.after / 1048576).toFixed(1)}`);
+  } finally {
+    await context.close();
+  }
+}
+
 const browser = await launch();
 try {
-  await loads(browser, ROTLAB_URL, 'ready');
-  if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
-  await dragAndIdle(browser);
+  if (process.env.BENCH_ONLY === 'series') {
+    await seriesLoad(browser);
+  } else {
+    await loads(browser, ROTLAB_URL, 'ready');
+    if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
+    await dragAndIdle(browser);
+    await seriesLoad(browser);
+  }
 } finally {
   await browser.close();
 }

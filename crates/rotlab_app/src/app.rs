@@ -140,7 +140,7 @@ impl RotlabApp {
     ///
     /// # Errors
     /// What could not be read, in words (nothing changes).
-    pub fn load_series(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
+    pub fn load_series(&mut self, text: String, options: Option<&str>) -> Result<(), String> {
         self.labs.load_series(text, options)?;
         self.apply_all([Edit::Lab(Some(LabKind::Series))]);
         Ok(())

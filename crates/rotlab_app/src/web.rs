@@ -118,7 +118,7 @@ impl WebHandle {
     /// `rotlab.loadSeries(text, options)`: `options` is the JSON of the options object (empty:
     /// none). `None` on success, else the error message (the loaded recording is unchanged).
     #[must_use]
-    pub fn load_series(&self, text: &str, options: &str) -> Option<String> {
+    pub fn load_series(&self, text: String, options: &str) -> Option<String> {
         match self.runner.app_mut::<RotlabApp>() {
             Some(mut app) => app
                 .load_series(text, Some(options).filter(|o| !o.is_empty()))

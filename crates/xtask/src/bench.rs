@@ -306,6 +306,30 @@ fn frame_rows(table: &mut Table, m: &Measured) {
         "",
         "",
     );
+    table.row(
+        &format!(
+            "rotlab.loadSeries of a {}-row CSV ({} MiB): read / first frames of the series lab",
+            m.browser("series_rows"),
+            m.browser("series_mib")
+        ),
+        &format!(
+            "{} ms / {} ms",
+            m.browser("series_load_ms"),
+            m.browser("series_first_frames_ms")
+        ),
+        "",
+        "",
+    );
+    table.row(
+        "  wasm memory before → after that load",
+        &format!(
+            "{} → {} MiB",
+            m.browser("series_wasm_mib_before"),
+            m.browser("series_wasm_mib_after")
+        ),
+        "",
+        "",
+    );
 }
 
 fn target_dir() -> PathBuf {

@@ -249,7 +249,7 @@ impl Labs {
     ///
     /// # Errors
     /// What could not be read, in words (the loaded recording is unchanged).
-    pub fn load_series(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
+    pub fn load_series(&mut self, text: String, options: Option<&str>) -> Result<(), String> {
         self.series.load_now(text, options)
     }
 

@@ -54,7 +54,7 @@ fn load_series_then_t_moves_the_scrubber_to_the_lock() {
     );
     harness
         .state_mut()
-        .load_series(AIRCRAFT, None)
+        .load_series(AIRCRAFT.to_owned(), None)
         .expect("reads");
     settle(&mut harness);
     assert_eq!(
@@ -92,7 +92,7 @@ fn load_series_options_and_errors() {
     let text = "0,0,0,0.6,0.8\n1,0,0,0,1\n";
     harness
         .state_mut()
-        .load_series(text, Some(r#"{"quaternion": "xyzw"}"#))
+        .load_series(text.to_owned(), Some(r#"{"quaternion": "xyzw"}"#))
         .expect("reads");
     settle(&mut harness);
     assert!(shows(
@@ -101,16 +101,16 @@ fn load_series_options_and_errors() {
     ));
     let app = harness.state_mut();
     assert_eq!(
-        app.load_series(text, Some(r#"{"quaternion": "qxyz"}"#)),
+        app.load_series(text.to_owned(), Some(r#"{"quaternion": "qxyz"}"#)),
         Err("loadSeries: quaternion must be 'wxyz' or 'xyzw', got \"qxyz\"".to_owned())
     );
     assert_eq!(
-        app.load_series(text, Some(r#"{"speed": 2}"#))
+        app.load_series(text.to_owned(), Some(r#"{"speed": 2}"#))
             .map_err(|e| e.starts_with("loadSeries: unknown option 'speed'")),
         Err(true)
     );
     assert_eq!(
-        app.load_series("1 2\n", None),
+        app.load_series("1 2\n".to_owned(), None),
         Err(
             "each row needs at least 3 numbers (angles, a quaternion, a matrix…); got 2".to_owned()
         )
@@ -126,7 +126,10 @@ fn load_series_options_and_errors() {
 fn row_errors_and_cleaning_reports_are_shown() {
     let mut harness = app("lab=series");
     let text = "t,qw,qx,qy,qz\n0,1,0,0,0\n0.1,1,oops,0,0\n0.2,-1,0,0,0\n0.3,1,0,0,0\n";
-    harness.state_mut().load_series(text, None).expect("reads");
+    harness
+        .state_mut()
+        .load_series(text.to_owned(), None)
+        .expect("reads");
     settle(&mut harness);
     assert!(shows(
         &harness,
@@ -153,7 +156,7 @@ fn series_snapshot_at_the_lock() {
     let mut harness = app("lab=series");
     harness
         .state_mut()
-        .load_series(AIRCRAFT, None)
+        .load_series(AIRCRAFT.to_owned(), None)
         .expect("reads");
     harness.state_mut().set_fragment("t=4.5").expect("a time");
     settle(&mut harness);

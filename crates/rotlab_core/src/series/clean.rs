@@ -325,18 +325,18 @@ pub fn lock_spans(time: &[f64], margins: &[f64], within: f64) -> Vec<(f64, f64)>
 /// ```
 #[must_use]
 pub fn angular_speed(series: &Series) -> Vec<f64> {
-    let r: Vec<Rotation> = series
+    // Row by row, without a second copy of the rotations (a recording may have 10⁶ rows).
+    let rotation = |q: &DQuat| Rotation::from_dquat(*q).unwrap_or_default();
+    let mut out: Vec<f64> = series
         .quats
-        .iter()
-        .map(|q| Rotation::from_dquat(*q).unwrap_or_default())
-        .collect();
-    let mut out: Vec<f64> = r
         .windows(2)
         .zip(series.time.windows(2))
-        .map(|(r, t)| {
+        .map(|(q, t)| {
             let dt = t[1] - t[0];
             if dt > 0.0 {
-                AngularVelocity::between(&r[0], &r[1], dt).world.length()
+                AngularVelocity::between(&rotation(&q[0]), &rotation(&q[1]), dt)
+                    .world
+                    .length()
             } else {
                 0.0
             }
@@ -344,7 +344,7 @@ pub fn angular_speed(series: &Series) -> Vec<f64> {
         .collect();
     if let Some(&last) = out.last() {
         out.push(last);
-    } else if !r.is_empty() {
+    } else if !series.quats.is_empty() {
         out.push(0.0);
     }
     out

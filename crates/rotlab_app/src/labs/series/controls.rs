@@ -104,7 +104,7 @@ impl SeriesLab {
                     .on_hover_text(format!("assets/series/{name}"))
                     .clicked()
                 {
-                    self.start(Arc::from(text), name.to_owned(), None);
+                    self.start(Arc::new(text.to_owned()), name.to_owned(), None);
                 }
             }
         });
@@ -123,8 +123,7 @@ impl SeriesLab {
             )
             .clicked()
         {
-            let text: Arc<str> = Arc::from(self.paste.as_str());
-            self.start(text, "pasted text".to_owned(), None);
+            self.start(Arc::new(self.paste.clone()), "pasted text".to_owned(), None);
         }
     }
 

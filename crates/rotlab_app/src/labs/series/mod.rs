@@ -35,9 +35,13 @@ pub const EXAMPLES: [(&str, &str); 2] = [
     ),
 ];
 
+/// A recording's text, shared by the loader and the loaded series (kept to read it again with
+/// other columns). `Arc<String>`, not `Arc<str>`: a `String` handed over (from JS) is not copied.
+type Text = Arc<String>;
+
 /// A text being read a chunk per frame.
 struct Loading {
-    text: Arc<str>,
+    text: Text,
     name: String,
     at: usize,
     parser: SeriesParser,
@@ -55,11 +59,10 @@ struct Derived {
     key: (EulerConvention, Passes, bool),
     cleaned: Series,
     report: Report,
-    /// Euler angles (degrees, f32: only drawn) in the key's convention.
-    euler: Vec<[f32; 3]>,
     jumps: usize,
-    /// |ω| in degrees per second (drawn).
-    speed: Vec<f32>,
+    /// The charts: Euler angles (degrees, in the key's convention), quaternion components, |ω|
+    /// (degrees per second).
+    plots: [view::Plot; 3],
     /// Spans of time (seconds) within [`LOCK_WITHIN_DEGREES`] of the lock.
     locks: Vec<(f64, f64)>,
 }
@@ -67,7 +70,7 @@ struct Derived {
 /// A recording that has been read.
 #[derive(Debug)]
 struct Loaded {
-    text: Arc<str>,
+    text: Text,
     name: String,
     import: Import,
     derived: Option<Derived>,
@@ -117,7 +120,7 @@ impl Default for SeriesLab {
 
 impl SeriesLab {
     /// Starts reading `text` (a chunk per frame) with the mapping given, or detected.
-    fn start(&mut self, text: Arc<str>, name: String, mapping: Option<Mapping>) {
+    fn start(&mut self, text: Text, name: String, mapping: Option<Mapping>) {
         self.error = None;
         self.exported = None;
         self.loading = Some(Loading {
@@ -133,8 +136,9 @@ impl SeriesLab {
         let arrived = self.dropped.lock().ok().and_then(|mut slot| slot.take());
         match arrived {
             Some((name, Ok(bytes))) => {
-                let text = String::from_utf8_lossy(&bytes).into_owned();
-                self.start(Arc::from(text), name, None);
+                let text = String::from_utf8(bytes)
+                    .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
+                self.start(Arc::new(text), name, None);
             }
             Some((name, Err(e))) => self.error = Some(format!("could not read {name}: {e}")),
             None => {}
@@ -159,7 +163,7 @@ impl SeriesLab {
         false
     }
 
-    fn finished(&mut self, text: Arc<str>, name: String, result: Result<Import, String>) {
+    fn finished(&mut self, text: Text, name: String, result: Result<Import, String>) {
         match result {
             Ok(import) => {
                 self.mapping = Some(import.mapping.clone());
@@ -188,12 +192,12 @@ impl SeriesLab {
     ///
     /// # Errors
     /// A sentence: no rows could be read, or an option is wrong. The loaded series is unchanged.
-    pub fn load_now(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
-        let detected = rotlab_core::series::parse(text, None)?;
+    pub fn load_now(&mut self, text: String, options: Option<&str>) -> Result<(), String> {
+        let detected = rotlab_core::series::parse(&text, None)?;
         let import = match options.filter(|o| !o.trim().is_empty() && o.trim() != "null") {
             Some(o) => {
                 let mapping = controls::mapping_from_options(&detected.mapping, o)?;
-                rotlab_core::series::parse(text, Some(mapping))?
+                rotlab_core::series::parse(&text, Some(mapping))?
             }
             None => detected,
         };
@@ -204,7 +208,7 @@ impl SeriesLab {
             ));
         }
         self.loading = None;
-        self.finished(Arc::from(text), "rotlab.loadSeries".to_owned(), Ok(import));
+        self.finished(Arc::new(text), "rotlab.loadSeries".to_owned(), Ok(import));
         Ok(())
     }
 
@@ -264,30 +268,26 @@ impl SeriesLab {
         }
         let (cleaned, report) = clean::clean(&loaded.import.series, passes);
         let (angles, margins, jumps) = clean::euler_angles(&cleaned.quats, convention, unwrap);
-        #[expect(
-            clippy::cast_possible_truncation,
-            reason = "degrees to f32 for drawing only"
-        )]
-        let euler = angles
-            .iter()
-            .map(|a| a.map(|x| x.to_degrees() as f32))
-            .collect();
-        #[expect(
-            clippy::cast_possible_truncation,
-            reason = "degrees per second to f32 for drawing only"
-        )]
-        let speed = clean::angular_speed(&cleaned)
-            .iter()
-            .map(|w| w.to_degrees() as f32)
-            .collect();
+        let speed = clean::angular_speed(&cleaned);
+        let (t0, end) = (
+            cleaned.time.first().copied().unwrap_or(0.0),
+            cleaned.duration(),
+        );
+        let plots = [
+            view::plot(&cleaned.time, t0, end, 3, &|k, i| angles[i][k].to_degrees()),
+            view::plot(&cleaned.time, t0, end, 4, &|k, i| {
+                let q = cleaned.quats[i];
+                [q.w, q.x, q.y, q.z][k]
+            }),
+            view::plot(&cleaned.time, t0, end, 1, &|_, i| speed[i].to_degrees()),
+        ];
         let locks = clean::lock_spans(&cleaned.time, &margins, LOCK_WITHIN_DEGREES.to_radians());
         loaded.derived = Some(Derived {
             key,
             cleaned,
             report,
-            euler,
             jumps,
-            speed,
+            plots,
             locks,
         });
     }

@@ -98,7 +98,6 @@ impl SeriesLab {
     fn charts(&self, ui: &egui::Ui, rect: Rect, d: &Derived, t0: f64, conv: &str) {
         let (a, rest) = common::split_rows(rect, 1.0 / 3.0);
         let (b, c) = common::split_rows(rest, 0.5);
-        let time: Vec<f64> = d.cleaned.time.iter().map(|t| t - t0).collect();
         let range = (0.0, self.player.end);
         let locks: Vec<(f64, f64)> = d.locks.iter().map(|(s, e)| (s - t0, e - t0)).collect();
         let gaps: Vec<(f64, f64)> = d
@@ -115,61 +114,47 @@ impl SeriesLab {
         };
         let safe = palette::is_safe(ui.ctx());
         let angle = palette::angle_hex(safe).map(color);
+        let axis = palette::axis_hex(safe).map(color);
         let names = rotlab_core::EulerConvention::ANGLE_NAMES;
-        let euler: Vec<Curve<'_>> = (0..3)
-            .map(|k| Curve {
-                name: names[k],
-                color: angle[k],
-                values: d.euler.iter().map(|e| f64::from(e[k])).collect(),
-            })
-            .collect();
         chart(
             ui,
             a,
             &format!(
                 "Euler angles {conv} (°); shaded: within {LOCK_WITHIN_DEGREES}° of gimbal lock"
             ),
-            &time,
             range,
-            &euler,
+            (
+                &d.plots[0],
+                &[
+                    (names[0], angle[0]),
+                    (names[1], angle[1]),
+                    (names[2], angle[2]),
+                ],
+            ),
             &marks,
         );
-        let axis = palette::axis_hex(safe).map(color);
-        let comps: [Component; 4] = [
-            ("w", palette::LAB_CAPTION, |q| q.w),
-            ("x", axis[0], |q| q.x),
-            ("y", axis[1], |q| q.y),
-            ("z", axis[2], |q| q.z),
-        ];
-        let quat: Vec<Curve<'_>> = comps
-            .iter()
-            .map(|(name, color, f)| Curve {
-                name,
-                color: *color,
-                values: d.cleaned.quats.iter().map(f).collect(),
-            })
-            .collect();
         chart(
             ui,
             b,
             "quaternion w, x, y, z (as cleaned)",
-            &time,
             range,
-            &quat,
+            (
+                &d.plots[1],
+                &[
+                    ("w", palette::LAB_CAPTION),
+                    ("x", axis[0]),
+                    ("y", axis[1]),
+                    ("z", axis[2]),
+                ],
+            ),
             &marks,
         );
-        let speed = [Curve {
-            name: "|ω|",
-            color: palette::SPACE_OMEGA,
-            values: d.speed.iter().map(|&w| f64::from(w)).collect(),
-        }];
         chart(
             ui,
             c,
             "|ω| (°/s) over t (s); red: gaps in time",
-            &time,
             range,
-            &speed,
+            (&d.plots[2], &[("|ω|", palette::SPACE_OMEGA)]),
             &marks,
         );
     }
@@ -180,13 +165,43 @@ fn color(hex: u32) -> Color32 {
     Color32::from_rgb(r, g, b)
 }
 
-/// A quaternion component's name, colour and value.
-type Component = (&'static str, Color32, fn(&rotlab_core::DQuat) -> f64);
+/// One chart's curves, reduced once when the recording or the passes change (a recording may
+/// have 10⁶ rows: nothing per row is done per frame): each curve's points (seconds from the
+/// start, value), and the y range of them all.
+#[derive(Debug, Default)]
+pub struct Plot {
+    lines: Vec<Vec<(f64, f64)>>,
+    range: (f64, f64),
+}
 
-struct Curve<'a> {
-    name: &'a str,
-    color: Color32,
-    values: Vec<f64>,
+/// The [`Plot`] of the curves `value(k, i)` (curve k at row i), for `curves` curves over the
+/// rows' `time` (seconds; drawn from `t0`), `end` seconds long.
+pub fn plot(
+    time: &[f64],
+    t0: f64,
+    end: f64,
+    curves: usize,
+    value: &dyn Fn(usize, usize) -> f64,
+) -> Plot {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let lines = (0..curves)
+        .map(|k| {
+            let line = binned(time, t0, end.max(1e-12), &|i| value(k, i));
+            for &(_, v) in &line {
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+            line
+        })
+        .collect();
+    let range = if !(lo.is_finite() && hi.is_finite()) {
+        (-1.0, 1.0)
+    } else if hi - lo < 1e-9 {
+        (lo - 1.0, hi + 1.0)
+    } else {
+        (lo, hi)
+    };
+    Plot { lines, range }
 }
 
 /// What every chart marks on its time axis.
@@ -196,47 +211,34 @@ struct Marks<'a> {
     cursor: f64,
 }
 
-/// A chart of `curves` over `time` (seconds from the start), y scaled to the data, each curve
-/// reduced to [`BINS`] columns of its minimum and maximum (so a one-row spike still shows).
+/// A chart of a [`Plot`] (its curves named and coloured by `legend`) over `x0..x1` seconds.
 fn chart(
     ui: &egui::Ui,
     rect: Rect,
     title: &str,
-    time: &[f64],
     (x0, x1): (f64, f64),
-    curves: &[Curve<'_>],
+    (plot, legend): (&Plot, &[(&str, Color32)]),
     marks: &Marks<'_>,
 ) {
     let painter = ui.painter_at(rect);
     let light = !ui.visuals().dark_mode;
     let ink = |c: Color32| palette::on_theme(c, light);
     painter.rect_filled(rect, 4.0, ink(palette::CHART_FILL));
-    let plot = Rect::from_min_max(
+    let area = Rect::from_min_max(
         rect.min + Vec2::new(48.0, 22.0),
         rect.max - Vec2::new(12.0, 18.0),
     );
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in curves.iter().flat_map(|c| c.values.iter()) {
-        lo = lo.min(*v);
-        hi = hi.max(*v);
-    }
-    if !(lo.is_finite() && hi.is_finite()) {
-        return;
-    }
-    if hi - lo < 1e-9 {
-        hi += 1.0;
-        lo -= 1.0;
-    }
+    let (lo, hi) = plot.range;
     let pad = (hi - lo) * 0.05;
     let (lo, hi) = (lo - pad, hi + pad);
     let span = (x1 - x0).max(1e-12);
-    let to_x = |t: f64| plot.min.x + ((t - x0) / span) as f32 * plot.width();
-    let to_y = |v: f64| plot.max.y - ((v - lo) / (hi - lo)) as f32 * plot.height();
+    let to_x = |t: f64| area.min.x + ((t - x0) / span) as f32 * area.width();
+    let to_y = |v: f64| area.max.y - ((v - lo) / (hi - lo)) as f32 * area.height();
     let shade = |spans: &[(f64, f64)], fill: Color32| {
         for &(s, e) in spans {
             let (a, b) = (to_x(s), to_x(e).max(to_x(s) + 2.0));
             painter.rect_filled(
-                Rect::from_min_max(Pos2::new(a, plot.min.y), Pos2::new(b, plot.max.y)),
+                Rect::from_min_max(Pos2::new(a, area.min.y), Pos2::new(b, area.max.y)),
                 0.0,
                 fill,
             );
@@ -248,13 +250,13 @@ fn chart(
         Color32::from_rgb(220, 60, 60).gamma_multiply(0.5),
     );
     let axis = Stroke::new(1.0, ink(palette::CHART_AXIS));
-    painter.line_segment([plot.left_bottom(), plot.right_bottom()], axis);
-    painter.line_segment([plot.left_bottom(), plot.left_top()], axis);
+    painter.line_segment([area.left_bottom(), area.right_bottom()], axis);
+    painter.line_segment([area.left_bottom(), area.left_top()], axis);
     if lo < 0.0 && hi > 0.0 {
         painter.line_segment(
             [
-                Pos2::new(plot.min.x, to_y(0.0)),
-                Pos2::new(plot.max.x, to_y(0.0)),
+                Pos2::new(area.min.x, to_y(0.0)),
+                Pos2::new(area.max.x, to_y(0.0)),
             ],
             Stroke::new(0.5, ink(palette::CHART_AXIS)),
         );
@@ -270,7 +272,7 @@ fn chart(
     );
     for v in [lo + pad, hi - pad] {
         painter.text(
-            Pos2::new(plot.min.x - 4.0, to_y(v)),
+            Pos2::new(area.min.x - 4.0, to_y(v)),
             egui::Align2::RIGHT_CENTER,
             format!("{v:.1}"),
             small.clone(),
@@ -280,7 +282,7 @@ fn chart(
     for k in 0..=4 {
         let x = x0 + span * f64::from(k) / 4.0;
         painter.text(
-            Pos2::new(to_x(x), plot.max.y + 2.0),
+            Pos2::new(to_x(x), area.max.y + 2.0),
             egui::Align2::CENTER_TOP,
             format!("{x:.1}"),
             small.clone(),
@@ -288,32 +290,32 @@ fn chart(
         );
     }
     let mut legend_x = rect.max.x - 12.0;
-    for curve in curves.iter().rev() {
-        let color = ink(curve.color);
+    for (line, (name, color)) in plot.lines.iter().zip(legend).rev() {
+        let color = ink(*color);
         painter.add(egui::Shape::line(
-            binned(time, &curve.values, (x0, span))
-                .into_iter()
-                .map(|(t, v)| Pos2::new(to_x(t), to_y(v)))
+            line.iter()
+                .map(|&(t, v)| Pos2::new(to_x(t), to_y(v)))
                 .collect(),
             Stroke::new(1.5, color),
         ));
-        let galley = painter.layout_no_wrap(curve.name.to_owned(), small.clone(), color);
+        let galley = painter.layout_no_wrap((*name).to_owned(), small.clone(), color);
         legend_x -= galley.size().x;
         painter.galley(Pos2::new(legend_x, rect.min.y + 4.0), galley, color);
         legend_x -= 12.0;
     }
     let c = to_x(marks.cursor);
     painter.line_segment(
-        [Pos2::new(c, plot.min.y), Pos2::new(c, plot.max.y)],
+        [Pos2::new(c, area.min.y), Pos2::new(c, area.max.y)],
         Stroke::new(1.0, ink(palette::LAB_CAPTION)),
     );
 }
 
 /// The points of a curve reduced to [`BINS`] columns: in each, the first, minimum, maximum and
 /// last value in time order, so spikes and jumps survive and the line stays continuous.
-fn binned(time: &[f64], values: &[f64], (x0, span): (f64, f64)) -> Vec<(f64, f64)> {
-    if values.len() <= BINS * 4 {
-        return time.iter().copied().zip(values.iter().copied()).collect();
+fn binned(time: &[f64], t0: f64, span: f64, value: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    let n = time.len();
+    if n <= BINS * 4 {
+        return (0..n).map(|i| (time[i] - t0, value(i))).collect();
     }
     let mut out = Vec::with_capacity(BINS * 4);
     let mut bin = usize::MAX;
@@ -326,13 +328,14 @@ fn binned(time: &[f64], values: &[f64], (x0, span): (f64, f64)) -> Vec<(f64, f64
         let (a, b) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
         out.extend([f, a, b, l]);
     };
-    for (&t, &v) in time.iter().zip(values) {
+    for (i, &seconds) in time.iter().enumerate() {
+        let (t, v) = (seconds - t0, value(i));
         #[expect(
             clippy::cast_possible_truncation,
             clippy::cast_sign_loss,
             reason = "a bin index from a clamped fraction"
         )]
-        let b = (((t - x0) / span).clamp(0.0, 1.0) * (BINS as f64 - 1.0)) as usize;
+        let b = ((t / span).clamp(0.0, 1.0) * (BINS as f64 - 1.0)) as usize;
         if b != bin {
             if bin != usize::MAX {
                 flush(&mut out, first, min, max, last);

@@ -7,6 +7,7 @@
 
 mod controls;
 mod device;
+mod options;
 mod view;
 
 use std::sync::Arc;
@@ -188,7 +189,7 @@ impl SeriesLab {
     }
 
     /// Reads `text` at once (`rotlab.loadSeries`): `options` is the JSON of the JS options object
-    /// (see [`controls::mapping_from_options`]).
+    /// (see [`options::mapping_from_options`]).
     ///
     /// # Errors
     /// A sentence: no rows could be read, or an option is wrong. The loaded series is unchanged.
@@ -196,7 +197,7 @@ impl SeriesLab {
         let detected = rotlab_core::series::parse(&text, None)?;
         let import = match options.filter(|o| !o.trim().is_empty() && o.trim() != "null") {
             Some(o) => {
-                let mapping = controls::mapping_from_options(&detected.mapping, o)?;
+                let mapping = options::mapping_from_options(&detected.mapping, o)?;
                 rotlab_core::series::parse(&text, Some(mapping))?
             }
             None => detected,

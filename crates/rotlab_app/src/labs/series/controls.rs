@@ -199,12 +199,20 @@ impl SeriesLab {
             });
         let changed = time_row(ui, mapping) | kind_row(ui, mapping);
         let differs = Some(&import.mapping) != self.mapping.as_ref();
+        let kept = loaded.text.is_some();
         if changed || differs {
-            let apply = ui.add_enabled(differs, egui::Button::new("Read again with these columns"));
+            let apply = ui.add_enabled(
+                differs && kept,
+                egui::Button::new("Read again with these columns"),
+            );
+            if !kept {
+                ui.weak("a recording this large is not kept as text: drop or paste it again");
+            }
             if apply.clicked()
                 && let (Some(loaded), Some(m)) = (&self.loaded, self.mapping.clone())
+                && let Some(text) = &loaded.text
             {
-                let (text, name) = (Arc::clone(&loaded.text), loaded.name.clone());
+                let (text, name) = (Arc::clone(text), loaded.name.clone());
                 self.start(text, name, Some(m));
             }
         }

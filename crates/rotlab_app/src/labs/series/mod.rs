@@ -22,6 +22,10 @@ use crate::state::api::SeriesSummary;
 /// How many bytes of text are read per frame while a recording loads (a 10⁶-row CSV is ~50 MB:
 /// about a hundred frames, with a progress bar, instead of one frozen one).
 const CHUNK_BYTES: usize = 512 * 1024;
+/// The largest text kept to be read again with other columns: a 10⁶-row CSV (~66 MiB) would
+/// otherwise stay in the wasm memory beside its series (measured: 257 MiB after such a load
+/// with the text kept).
+const KEEP_TEXT_BYTES: usize = 16 * 1024 * 1024;
 /// The gimbal margin under which a moment is marked as near the lock on the time axis.
 pub const LOCK_WITHIN_DEGREES: f64 = 5.0;
 /// The example recordings (made by `cargo run -p rotlab_core --example make_series`).
@@ -71,7 +75,8 @@ struct Derived {
 /// A recording that has been read.
 #[derive(Debug)]
 struct Loaded {
-    text: Text,
+    /// The text, to read it again with other columns; not kept past [`KEEP_TEXT_BYTES`].
+    text: Option<Text>,
     name: String,
     import: Import,
     derived: Option<Derived>,
@@ -170,7 +175,7 @@ impl SeriesLab {
                 self.mapping = Some(import.mapping.clone());
                 self.player = Player::new(import.series.duration().max(1e-9), 1.0);
                 self.loaded = Some(Loaded {
-                    text,
+                    text: (text.len() <= KEEP_TEXT_BYTES).then_some(text),
                     name,
                     import,
                     derived: None,

@@ -2,7 +2,7 @@
 // and the Euler angles a link, rotlab.set or a tour step gives are the ones shown and reported.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, openTouch, closeAll, settle, screenshot } from './harness.mjs';
+import { launch, open, openTouch, closeAll, settle, screenshot, chromiumOnly } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -151,7 +151,7 @@ test('the body dragged at its handle turns with the arcball, as one undo entry',
   assert.deepEqual(errors, []);
 });
 
-test('on a phone a finger on a ring turns it (390×844, touch)', async () => {
+test('on a phone a finger on a ring turns it (390×844, touch)', { skip: chromiumOnly('a touch-screen context and DevTools touch events') }, async () => {
   const { page, context, errors, touch } = await openTouch(browser, { fragment: 'euler=xyz,30,20,40' });
   await settle(page);
   const ring = (await page.evaluate(() => window.rotlab.handles())).find((h) => h.id === 'ring:2');

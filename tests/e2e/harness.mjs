@@ -1,6 +1,8 @@
-// Shared setup for the browser tests: Debian's Chromium with software WebGL2/WebGPU, a page that
-// fails the test on any console error, and helpers to screenshot and read the canvas.
+// Shared setup for the browser tests: Debian's Chromium with software WebGL2/WebGPU (the default)
+// or Firefox ESR on WebGL2 (ROTLAB_BROWSER=firefox, through the adapter in firefox.mjs), a page
+// that fails the test on any console error, and helpers to screenshot and read the canvas.
 import { chromium } from 'playwright-core';
+import { launchFirefox } from './firefox.mjs';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -9,8 +11,18 @@ import { fileURLToPath } from 'node:url';
 export const BASE_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
 /// The graphics backend the suite runs on: `cargo xtask test` runs it on webgl2 and again on webgpu.
 export const BACKEND = process.env.ROTLAB_BACKEND || 'webgl2';
+/// The browser: `chromium` (Debian's, through playwright-core) or `firefox` (Debian's firefox-esr,
+/// through puppeteer-core over WebDriver BiDi).
+export const BROWSER = process.env.ROTLAB_BROWSER || 'chromium';
+export const FIREFOX = BROWSER === 'firefox';
+
+/// A test's `skip` option: false in Chromium; in Firefox, why the test needs Chromium.
+export function chromiumOnly(reason) {
+  return FIREFOX && `Chromium only: ${reason}`;
+}
 const here = path.dirname(fileURLToPath(import.meta.url));
-export const SCREENSHOTS = path.resolve(here, '../../target/screenshots');
+/// Where screenshots go: $ROTLAB_SCREENSHOTS (`cargo xtask test` gives each pass its own), or target/screenshots.
+export const SCREENSHOTS = path.resolve(process.env.ROTLAB_SCREENSHOTS || path.join(here, '../../target/screenshots'));
 
 // Chromium keeps only the last `--disable-features`, so this one repeats the features Playwright
 // turns off (its own switch comes first) and adds the omnibox popup: headless Chromium 156 loads
@@ -43,6 +55,10 @@ const FLAGS = [
 ];
 
 export async function launch({ flags = FLAGS } = {}) {
+  if (FIREFOX) {
+    if (flags !== FLAGS) throw new Error('Chromium flags given to Firefox');
+    return launchFirefox();
+  }
   return chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     headless: true,
@@ -58,8 +74,11 @@ export async function launchScaled(factor) {
   return launch({ flags: [...FLAGS, `--force-device-scale-factor=${factor}`] });
 }
 
-/// Flags for a browser with neither WebGPU nor WebGL (the fallback message test).
-export const NO_GPU_FLAGS = [...BASE_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
+/// A browser with neither WebGPU nor WebGL (the fallback message test).
+export async function launchWithoutGpu() {
+  if (FIREFOX) return launchFirefox({ gpu: false });
+  return launch({ flags: [...BASE_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'] });
+}
 
 const openContexts = new Set();
 

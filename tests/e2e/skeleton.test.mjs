@@ -1,7 +1,7 @@
 // The walking skeleton: the real page renders, the JS API and the URL fragment drive it.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot, countColour, distinctColours, webGpuAvailable, NO_GPU_FLAGS, BASE_URL, BACKEND } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, countColour, distinctColours, webGpuAvailable, launchWithoutGpu, BASE_URL, BACKEND } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -96,7 +96,7 @@ test('WebGPU renders too, where the browser offers it', async (t) => {
   const probe = await open(browser, { backend: 'webgl2' });
   const available = await webGpuAvailable(probe.page);
   await probe.context.close();
-  if (!available) { t.skip('this Chromium offers no WebGPU adapter'); return; }
+  if (!available) { t.skip('this browser offers no WebGPU adapter'); return; }
   const { page, errors, readyMs } = await open(browser, { backend: 'webgpu', fragment: 'euler=xyz,30,20,10' });
   console.log(`ready after ${readyMs} ms (webgpu)`);
   const state = await page.evaluate(() => window.rotlab.state());
@@ -108,7 +108,7 @@ test('WebGPU renders too, where the browser offers it', async (t) => {
 });
 
 test('without WebGPU and WebGL2 the page says so in plain text', async () => {
-  const bare = await launch({ flags: NO_GPU_FLAGS });
+  const bare = await launchWithoutGpu();
   try {
     const page = await (await bare.newContext({ viewport: { width: 1280, height: 720 } })).newPage();
     await page.goto(BASE_URL);

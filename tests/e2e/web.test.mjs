@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
-import { launch, launchScaled, open, openTouch, closeAll, settle, screenshot, distinctColours, BASE_URL } from './harness.mjs';
+import { launch, launchScaled, open, openTouch, closeAll, settle, screenshot, distinctColours, chromiumOnly, BASE_URL } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -103,7 +103,6 @@ test('embedded: the example slide drives rotlab through postMessage; bad shapes 
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`${BASE_URL}embed-example.html`);
-  const frame = page.frameLocator('#rotlab');
   const inner = page.frames().find((f) => f.url().includes('index.html'));
   await inner.evaluate(() => window.rotlab.ready);
   assert.equal((await inner.evaluate(() => window.rotlab.state())).embed, '1');
@@ -132,12 +131,11 @@ test('embedded: the example slide drives rotlab through postMessage; bad shapes 
   assert.deepEqual((await inner.evaluate(() => window.rotlab.state())).quaternion, state.quaternion);
   await settle(page);
   await screenshot(page, 'embed-example');
-  void frame;
   assert.deepEqual(errors, []);
   await context.close();
 });
 
-test('touch at 390×844: one finger orbits, two fingers pinch-zoom', async () => {
+test('touch at 390×844: one finger orbits, two fingers pinch-zoom', { skip: chromiumOnly('a touch-screen context, DevTools touch events and --force-device-scale-factor') }, async () => {
   const phone = await launchScaled(2);
   const { page, context, errors, touch } = await openTouch(phone, { fragment: 'euler=xyz,30,20,10', deviceScaleFactor: 2 });
   assert.equal(await page.evaluate(() => window.devicePixelRatio), 2);

@@ -414,18 +414,21 @@ fn clippy_driver() -> Result<String> {
     }
 }
 
-/// Debian's Chromium drives the browser tests; Mesa's lavapipe renders the native snapshots.
-/// Installed with apt-get when running as root, otherwise the exact command is printed.
+/// Debian's Chromium and Firefox ESR (with Xvfb: Firefox has no WebGL without an X display) drive
+/// the browser tests; Mesa's lavapipe renders the native snapshots. Installed with apt-get when
+/// running as root, otherwise the exact command is printed.
 fn ensure_system_packages() -> Result {
     let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d").is_ok_and(|d| {
         d.flatten()
             .any(|e| e.file_name().to_string_lossy().starts_with("lvp"))
     });
-    let chromium = Path::new("/usr/bin/chromium").exists();
-    if lavapipe && chromium {
+    let browsers = ["/usr/bin/chromium", "/usr/bin/firefox-esr", "/usr/bin/Xvfb"]
+        .iter()
+        .all(|p| Path::new(p).exists());
+    if lavapipe && browsers {
         return Ok(());
     }
-    let packages = ["chromium", "mesa-vulkan-drivers"];
+    let packages = ["chromium", "firefox-esr", "xvfb", "mesa-vulkan-drivers"];
     let root_user = Command::new("id")
         .arg("-u")
         .output()
@@ -471,32 +474,162 @@ fn check_core_layering() -> Result {
     }
 }
 
-/// Serves `dist/` on a free loopback port and runs the Node test suite in `tests/` against it.
+/// The browser suite's passes: every test file on each browser and graphics backend.
+const BROWSER_PASSES: [(&str, &str); 3] = [
+    ("chromium", "webgl2"),
+    ("chromium", "webgpu"),
+    ("firefox", "webgl2"),
+];
+
+/// Serves `dist/` on a free loopback port and runs the Node test suite in `tests/` against it,
+/// once per [`BROWSER_PASSES`] entry. The passes run side by side (at most `ROTLAB_E2E_JOBS` at
+/// once, default all three): each test waits on the page most of the time, so on two cores
+/// three passes take little longer than the slowest. Each pass writes its output to
+/// `target/e2e/<browser>-<backend>.log` (printed whole if the pass fails) and its screenshots to
+/// `target/screenshots/<browser>-<backend>/`; its duration and counts are printed as it ends.
 fn browser_tests(dist: &Path) -> Result {
     let tests = root().join("tests");
-    if !tests.join("node_modules/playwright-core").exists() {
-        run(
+    let modules = ["playwright-core", "puppeteer-core", "pngjs"];
+    if !modules
+        .iter()
+        .all(|m| tests.join("node_modules").join(m).exists())
+    {
+        // The suite drives Debian's browsers: no browser download.
+        run_with_env(
             "npm",
             &["ci", "--prefix", "tests", "--no-audit", "--no-fund"],
+            &[("PUPPETEER_SKIP_DOWNLOAD", "1")],
         )?;
     }
+    let jobs = match std::env::var("ROTLAB_E2E_JOBS") {
+        Ok(n) => n
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .ok_or_else(|| format!("ROTLAB_E2E_JOBS: expected a number ≥ 1, got '{n}'"))?,
+        Err(_) => BROWSER_PASSES.len(),
+    };
     let server = serve::spawn(dist, 0)?;
     let url = format!("http://127.0.0.1:{}/", server.port);
-    eprintln!("xtask: browser tests against {url}");
-    // The whole suite on each backend: WebGL2 (SwiftShader through ANGLE), then WebGPU.
-    for backend in ["webgl2", "webgpu"] {
-        eprintln!("xtask: browser tests on {backend}");
-        let status = Command::new("node")
-            .args(["--test", "--test-concurrency=1", "tests/e2e/"])
-            .env("ROTLAB_URL", &url)
-            .env("ROTLAB_BACKEND", backend)
-            .env("ROTLAB_DIST", dist)
-            .current_dir(root())
-            .status()
-            .map_err(|e| format!("cannot run node: {e}"))?;
-        if !status.success() {
-            return Err(format!("browser tests on {backend} failed ({status})"));
+    let logs = root().join("target/e2e");
+    std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
+    eprintln!(
+        "xtask: browser tests against {url}, {jobs} pass(es) at once, logs in {}",
+        logs.display()
+    );
+    let started = std::time::Instant::now();
+    let mut waiting: Vec<(&str, &str)> = BROWSER_PASSES.to_vec();
+    waiting.reverse();
+    let mut running = Vec::new();
+    let mut failed = Vec::new();
+    while !waiting.is_empty() || !running.is_empty() {
+        while running.len() < jobs {
+            let Some((browser, backend)) = waiting.pop() else {
+                break;
+            };
+            let pass = format!("{browser}-{backend}");
+            let log_path = logs.join(format!("{pass}.log"));
+            let log = std::fs::File::create(&log_path)
+                .map_err(|e| format!("cannot create {}: {e}", log_path.display()))?;
+            let err = log.try_clone().map_err(|e| e.to_string())?;
+            let child = Command::new("node")
+                .args([
+                    "--test",
+                    "--test-concurrency=1",
+                    "--test-reporter=spec",
+                    "tests/e2e/",
+                ])
+                .env("ROTLAB_URL", &url)
+                .env("ROTLAB_BROWSER", browser)
+                .env("ROTLAB_BACKEND", backend)
+                .env("ROTLAB_DIST", dist)
+                .env(
+                    "ROTLAB_SCREENSHOTS",
+                    root().join("target/screenshots").join(&pass),
+                )
+                .stdout(log)
+                .stderr(err)
+                .current_dir(root())
+                .spawn()
+                .map_err(|e| format!("cannot run node: {e}"))?;
+            eprintln!("xtask: browser tests on {pass} started");
+            running.push((pass, log_path, std::time::Instant::now(), child));
         }
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        let mut still = Vec::new();
+        for (pass, log_path, since, mut child) in running {
+            match child
+                .try_wait()
+                .map_err(|e| format!("waiting for node: {e}"))?
+            {
+                None => still.push((pass, log_path, since, child)),
+                Some(status) => {
+                    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+                    eprintln!(
+                        "xtask: browser tests on {pass}: {:.0} s, {}{}",
+                        since.elapsed().as_secs_f64(),
+                        suite_counts(&log),
+                        if status.success() { "" } else { " FAILED" }
+                    );
+                    if !status.success() {
+                        eprintln!("----- {} -----\n{log}", log_path.display());
+                        failed.push(pass);
+                    }
+                }
+            }
+        }
+        running = still;
     }
-    Ok(())
+    eprintln!(
+        "xtask: browser tests: {:.0} s in all",
+        started.elapsed().as_secs_f64()
+    );
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("browser tests failed on {}", failed.join(", ")))
+    }
+}
+
+/// "59 tests: 55 passed, 3 skipped, 1 failed" from the summary of node's spec reporter
+/// (`ℹ tests 59`, `ℹ pass 55`, …).
+fn suite_counts(log: &str) -> String {
+    let count = |key: &str| {
+        log.lines()
+            .rev()
+            .find_map(|l| {
+                l.strip_prefix("ℹ ")?
+                    .strip_prefix(key)?
+                    .trim()
+                    .parse::<u32>()
+                    .ok()
+            })
+            .map_or_else(|| "?".to_owned(), |n| n.to_string())
+    };
+    format!(
+        "{} tests: {} passed, {} skipped, {} failed",
+        count("tests "),
+        count("pass "),
+        count("skipped "),
+        count("fail ")
+    )
+}
+
+#[cfg(test)]
+mod browser_pass_tests {
+    use super::suite_counts;
+
+    #[test]
+    fn suite_counts_reads_the_spec_reporters_summary() {
+        let log = "✔ a test (12ms)\nℹ tests 59\nℹ suites 0\nℹ pass 55\nℹ fail 1\nℹ cancelled 0\n\
+                   ℹ skipped 3\nℹ todo 0\nℹ duration_ms 388091.4\n";
+        assert_eq!(
+            suite_counts(log),
+            "59 tests: 55 passed, 3 skipped, 1 failed"
+        );
+        assert_eq!(
+            suite_counts("node: bad option"),
+            "? tests: ? passed, ? skipped, ? failed"
+        );
+    }
 }

@@ -10,6 +10,9 @@ afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
 const state = (page) => page.evaluate(() => window.rotlab.state());
+/// Waits for the next frame: a drag is a press, moves and a release in frames of their own (on a
+/// loaded machine a browser may otherwise hand the page all of them between two frames).
+const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 
 /// Where the α slider's rail is on a 1280×720 page (the panel's first slider; its handle sits in
 /// the middle of the rail at α = 0).
@@ -110,13 +113,16 @@ test('a gimbal ring dragged with the mouse turns its angle only, as one undo ent
   // Drag the α ring (ring:0) round the origin: a quarter circle about the ring's screen centre.
   const ring = handles.find((h) => h.id === 'ring:0');
   await page.mouse.move(ring.x, ring.y);
+  await frame(page);
   await page.mouse.down();
+  await frame(page);
   const r = Math.hypot(ring.x - cx, ring.y - cy);
   const a0 = Math.atan2(ring.y - cy, ring.x - cx);
   for (let k = 1; k <= 10; k++) {
     const a = a0 + (k / 10) * 0.8;
     await page.mouse.move(cx + r * Math.cos(a), cy + r * Math.sin(a));
   }
+  await frame(page);
   await page.mouse.up();
   await settle(page);
   const after = await state(page);
@@ -138,7 +144,9 @@ test('the body dragged at its handle turns with the arcball, as one undo entry',
   const body = (await page.evaluate(() => window.rotlab.handles())).find((h) => h.id === 'body');
   assert.ok(body, 'the body has a handle');
   await page.mouse.move(body.x, body.y);
+  await frame(page);
   await page.mouse.down();
+  await frame(page);
   for (let k = 1; k <= 8; k++) await page.mouse.move(body.x + 8 * k, body.y - 3 * k);
   await screenshot(page, 'edits-arcball-dragging');
   await page.mouse.up();
@@ -182,8 +190,11 @@ test('lab handles: the infer lab drags its "before" tips, the interp lab names A
   assert.ok(!ids.includes('body'), 'the body shows the fit here: no handle');
   const tip = (await handles()).find((h) => h.id === 'pair:0');
   await page.mouse.move(tip.x, tip.y);
+  await frame(page);
   await page.mouse.down();
+  await frame(page);
   for (let k = 1; k <= 6; k++) await page.mouse.move(tip.x - 7 * k, tip.y - 8 * k);
+  await frame(page);
   await page.mouse.up();
   await settle(page);
   const moved = (await handles()).find((h) => h.id === 'pair:0');

@@ -89,9 +89,11 @@ class Context {
         if (!route) { request.continue(); return; }
         route.handler({
           fetch: async () => fetch(request.url()),
+          // Node's fetch has decoded the body: its length and encoding headers no longer apply.
           fulfill: async ({ response, body, status, headers }) => request.respond({
             status: status ?? response?.status ?? 200,
-            headers: headers ?? Object.fromEntries(response?.headers ?? []),
+            headers: headers ?? Object.fromEntries([...(response?.headers ?? [])]
+              .filter(([name]) => !['content-encoding', 'content-length'].includes(name))),
             body,
           }),
         }).catch((e) => { console.error(`route ${request.url()}: ${e}`); request.abort(); });

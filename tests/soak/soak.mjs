@@ -1,7 +1,8 @@
 // Long run: the spline lab's animation plays for ROTLAB_SOAK_MINUTES (default 10) in headless
 // Chromium; wasm memory and the JS heap are sampled every 30 s. Prints a table and one line
-// `soak: minutes=N frames=N wasm_mb_start=N wasm_mb_end=N js_heap_mb_start=N js_heap_mb_end=N`.
-// Run with `cargo xtask soak [--minutes N]`. It prints figures; it asserts nothing about speed.
+// `soak: minutes=N frames=N wasm_mb_start=N wasm_mb_end=N js_heap_mb_start=N js_heap_mb_end=N
+// console_errors=N fps=N`, then the first console errors. Run with `cargo xtask soak [--minutes N]`.
+// It prints figures and asserts nothing about speed; it fails only on console errors.
 import { launch, open } from '../e2e/harness.mjs';
 
 const minutes = Number(process.env.ROTLAB_SOAK_MINUTES || 10);
@@ -41,5 +42,7 @@ for (const r of rows) {
 const [first, last] = [rows[0], rows[rows.length - 1]];
 console.log(`soak: minutes=${minutes} frames=${last.frames - first.frames} wasm_mb_start=${first.wasm.toFixed(2)} `
   + `wasm_mb_end=${last.wasm.toFixed(2)} js_heap_mb_start=${first.heap.toFixed(2)} js_heap_mb_end=${last.heap.toFixed(2)} `
-  + `console_errors=${errors.length}`);
+  + `console_errors=${errors.length} fps=${((last.frames - first.frames) / Math.max(1, last.s)).toFixed(1)}`);
+for (const e of errors.slice(0, 5)) console.log(`soak: console error: ${e}`);
 await browser.close();
+if (errors.length) process.exit(1);

@@ -483,8 +483,7 @@ const BROWSER_PASSES: [(&str, &str); 3] = [
 
 /// Serves `dist/` on a free loopback port and runs the Node test suite in `tests/` against it,
 /// once per [`BROWSER_PASSES`] entry. The passes run side by side (at most `ROTLAB_E2E_JOBS` at
-/// once, default all three): each test waits on the page most of the time, so on two cores
-/// three passes take little longer than the slowest. Each pass writes its output to
+/// once, default all three), each against its own server. Each pass writes its output to
 /// `target/e2e/<browser>-<backend>.log` (printed whole if the pass fails) and its screenshots to
 /// `target/screenshots/<browser>-<backend>/`; its duration and counts are printed as it ends.
 fn browser_tests(dist: &Path) -> Result {
@@ -509,12 +508,10 @@ fn browser_tests(dist: &Path) -> Result {
             .ok_or_else(|| format!("ROTLAB_E2E_JOBS: expected a number ≥ 1, got '{n}'"))?,
         Err(_) => BROWSER_PASSES.len(),
     };
-    let server = serve::spawn(dist, 0)?;
-    let url = format!("http://127.0.0.1:{}/", server.port);
     let logs = root().join("target/e2e");
     std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
     eprintln!(
-        "xtask: browser tests against {url}, {jobs} pass(es) at once, logs in {}",
+        "xtask: browser tests, {jobs} pass(es) at once, logs in {}",
         logs.display()
     );
     let started = std::time::Instant::now();
@@ -532,6 +529,10 @@ fn browser_tests(dist: &Path) -> Result {
             let log = std::fs::File::create(&log_path)
                 .map_err(|e| format!("cannot create {}: {e}", log_path.display()))?;
             let err = log.try_clone().map_err(|e| e.to_string())?;
+            // A server per pass: a browser's idle speculative connections then hold only its own
+            // pass's workers.
+            let server = serve::spawn(dist, 0)?;
+            let url = format!("http://127.0.0.1:{}/", server.port);
             let child = Command::new("node")
                 .args([
                     "--test",
@@ -552,7 +553,7 @@ fn browser_tests(dist: &Path) -> Result {
                 .current_dir(root())
                 .spawn()
                 .map_err(|e| format!("cannot run node: {e}"))?;
-            eprintln!("xtask: browser tests on {pass} started");
+            eprintln!("xtask: browser tests on {pass} against {url}");
             running.push((pass, log_path, std::time::Instant::now(), child));
         }
         std::thread::sleep(std::time::Duration::from_millis(200));

@@ -1,6 +1,7 @@
 // Deploy: a new build served over an old one. The service worker's cache ends up with the new
-// build's files only (although the HTTP cache still holds the old ones), the old cache is
-// deleted, and the page reloaded after the update runs the new build throughout.
+// build's files only (although the HTTP cache still holds the old ones); the page that was open
+// during the update keeps getting the old build's files until it is reloaded; the page reloaded
+// after the update runs the new build throughout, and the old cache is then deleted.
 //
 // Two builds are made from one dist/ (ROTLAB_DIST, default ../../dist): copies A and B whose
 // index.html, loader, glue and wasm differ (a comment, a <meta>, a wasm custom section) and whose
@@ -111,7 +112,7 @@ function cacheHashes(page, name) {
 const rotlabCaches = (page) => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('rotlab-')));
 const runningBuild = (page) => page.evaluate(() => document.querySelector('meta[name="rotlab-e2e-build"]')?.content);
 
-test('a new build served over an old one replaces the service worker cache without mixing versions', async () => {
+test('a new build served over an old one replaces the service worker cache without mixing versions, also in the open page', async () => {
   const { A, B } = builds;
   const url = `http://127.0.0.1:${server.address().port}/?backend=webgl2#euler=xyz,10,20,30`;
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
@@ -145,13 +146,16 @@ test('a new build served over an old one replaces the service worker cache witho
   });
   // B's cache holds B's files only, although the HTTP cache still held A's (max-age=3600).
   assert.deepEqual(await cacheHashes(page, B.cache), B.sha, "B's cache has B's files");
-  assert.deepEqual(await rotlabCaches(page), [B.cache], "A's cache is deleted");
+  // The open page keeps build A until it is reloaded: whatever it loads now is A's, from A's
+  // cache, kept while the page is open.
+  assert.deepEqual((await rotlabCaches(page)).sort(), [A.cache, B.cache].sort(), "A's cache is kept for the open page");
   assert.equal(await runningBuild(page), 'A', 'the open page runs on');
+  assert.deepEqual(await pageHashes(page), A.sha, 'every file the open page fetches now is from A');
   const hash = await page.evaluate(() => window.location.hash);
   assert.equal(await page.evaluate(() => window.rotlab.set('euler=xyz,40,20,30')), null, 'the old page still works');
   await page.waitForFunction((before) => window.location.hash !== before, hash);
 
-  // Reloaded, the page is B throughout.
+  // Reloaded, the page is B throughout, and A's cache goes once no page uses it.
   await page.reload();
   await page.evaluate(() => window.rotlab.ready);
   assert.equal(await runningBuild(page), 'B');

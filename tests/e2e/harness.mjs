@@ -54,16 +54,33 @@ const FLAGS = [
   '--use-webgpu-adapter=swiftshader',
 ];
 
+// Where a test file's time goes: browser launches and page loads (a new context and page up to
+// rotlab.ready), printed
+// once as the file's process exits.
+const spent = { launches: 0, launchMs: 0, opens: 0, openMs: 0 };
+process.on('exit', () => {
+  if (spent.launches + spent.opens === 0) return;
+  const s = (ms) => (ms / 1000).toFixed(1);
+  console.log(`harness: ${spent.launches} browser launch(es) in ${s(spent.launchMs)} s, `
+    + `${spent.opens} page load(s) in ${s(spent.openMs)} s (${BROWSER}, ${BACKEND})`);
+});
+
 export async function launch({ flags = FLAGS } = {}) {
+  const started = Date.now();
+  let browser;
   if (FIREFOX) {
     if (flags !== FLAGS) throw new Error('Chromium flags given to Firefox');
-    return launchFirefox();
+    browser = await launchFirefox();
+  } else {
+    browser = await chromium.launch({
+      executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+      headless: true,
+      args: flags,
+    });
   }
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: flags,
-  });
+  spent.launches += 1;
+  spent.launchMs += Date.now() - started;
+  return browser;
 }
 
 /// A browser whose screens have `factor` device pixels per CSS pixel. A context's
@@ -91,6 +108,7 @@ export async function closeAll() {
 /// Opens the page with `?backend=…` and an optional fragment; collects console errors.
 /// Every test but the first-visit one opens the page as a returning visitor (no welcome card).
 export async function open(browser, { backend = BACKEND, fragment = '', viewport = { width: 1280, height: 720 }, firstVisit = false } = {}) {
+  const opening = Date.now();
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   openContexts.add(context);
   if (!firstVisit) await context.addInitScript(() => window.localStorage.setItem('rotlab.visited', '1'));
@@ -103,6 +121,8 @@ export async function open(browser, { backend = BACKEND, fragment = '', viewport
   await page.goto(url);
   await page.evaluate(() => window.rotlab.ready);
   const readyMs = Date.now() - started;
+  spent.opens += 1;
+  spent.openMs += Date.now() - opening;
   return { page, context, errors, readyMs };
 }
 

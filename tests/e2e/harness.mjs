@@ -3,6 +3,7 @@
 // that fails the test on any console error, and helpers to screenshot and read the canvas.
 import { chromium } from 'playwright-core';
 import { launchFirefox } from './firefox.mjs';
+import { spawnSync } from 'node:child_process';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -80,6 +81,26 @@ export async function launch({ flags = FLAGS } = {}) {
   }
   spent.launches += 1;
   spent.launchMs += Date.now() - started;
+  return boundedClose(browser);
+}
+
+/// A browser whose close() gives up after 30 s: then it kills the browsers this process started
+/// (by their process ids) and fails, so a hung close fails the file instead of hanging the suite.
+/// (Playwright's Chromium close has hung once here, with no page left open.)
+function boundedClose(browser) {
+  const close = browser.close.bind(browser);
+  browser.close = async () => {
+    let timer;
+    const hung = new Promise((resolve) => { timer = setTimeout(resolve, 30000, 'hung'); });
+    const outcome = await Promise.race([close().then(() => 'closed'), hung]);
+    clearTimeout(timer);
+    if (outcome === 'hung') {
+      const children = spawnSync('pgrep', ['-P', String(process.pid)], { encoding: 'utf8' }).stdout
+        .split('\n').filter(Boolean).map(Number);
+      for (const pid of children) { try { process.kill(pid, 'SIGKILL'); } catch { /* gone */ } }
+      throw new Error(`browser.close() did not finish in 30 s (${BROWSER}); killed ${children.join(', ')}`);
+    }
+  };
   return browser;
 }
 

@@ -17,6 +17,7 @@ mod serve;
 mod testdir;
 mod toolchain;
 
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -474,6 +475,10 @@ fn check_core_layering() -> Result {
     }
 }
 
+/// How long one browser pass may take before it is stopped as hung (a pass takes 5–8 min on two
+/// busy cores).
+const BROWSER_PASS_LIMIT: std::time::Duration = std::time::Duration::from_mins(25);
+
 /// The browser suite's passes: every test file on each browser and graphics backend.
 const BROWSER_PASSES: [(&str, &str); 3] = [
     ("chromium", "webgl2"),
@@ -524,37 +529,7 @@ fn browser_tests(dist: &Path) -> Result {
             let Some((browser, backend)) = waiting.pop() else {
                 break;
             };
-            let pass = format!("{browser}-{backend}");
-            let log_path = logs.join(format!("{pass}.log"));
-            let log = std::fs::File::create(&log_path)
-                .map_err(|e| format!("cannot create {}: {e}", log_path.display()))?;
-            let err = log.try_clone().map_err(|e| e.to_string())?;
-            // A server per pass: a browser's idle speculative connections then hold only its own
-            // pass's workers.
-            let server = serve::spawn(dist, 0)?;
-            let url = format!("http://127.0.0.1:{}/", server.port);
-            let child = Command::new("node")
-                .args([
-                    "--test",
-                    "--test-concurrency=1",
-                    "--test-reporter=spec",
-                    "tests/e2e/",
-                ])
-                .env("ROTLAB_URL", &url)
-                .env("ROTLAB_BROWSER", browser)
-                .env("ROTLAB_BACKEND", backend)
-                .env("ROTLAB_DIST", dist)
-                .env(
-                    "ROTLAB_SCREENSHOTS",
-                    root().join("target/screenshots").join(&pass),
-                )
-                .stdout(log)
-                .stderr(err)
-                .current_dir(root())
-                .spawn()
-                .map_err(|e| format!("cannot run node: {e}"))?;
-            eprintln!("xtask: browser tests on {pass} against {url}");
-            running.push((pass, log_path, std::time::Instant::now(), child));
+            running.push(spawn_pass(browser, backend, dist, &logs)?);
         }
         std::thread::sleep(std::time::Duration::from_millis(200));
         let mut still = Vec::new();
@@ -563,6 +538,18 @@ fn browser_tests(dist: &Path) -> Result {
                 .try_wait()
                 .map_err(|e| format!("waiting for node: {e}"))?
             {
+                None if since.elapsed() > BROWSER_PASS_LIMIT => {
+                    let group = format!("-{}", child.id());
+                    let _ = Command::new("kill").args(["-KILL", "--", &group]).status();
+                    let _ = child.wait();
+                    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+                    eprintln!(
+                        "xtask: browser tests on {pass} stopped after {} min FAILED\n----- {} -----\n{log}",
+                        BROWSER_PASS_LIMIT.as_secs() / 60,
+                        log_path.display()
+                    );
+                    failed.push(pass);
+                }
                 None => still.push((pass, log_path, since, child)),
                 Some(status) => {
                     let log = std::fs::read_to_string(&log_path).unwrap_or_default();
@@ -590,6 +577,51 @@ fn browser_tests(dist: &Path) -> Result {
     } else {
         Err(format!("browser tests failed on {}", failed.join(", ")))
     }
+}
+
+/// Starts one browser pass (`node --test` on every file) against a server of its own, writing
+/// its output to `logs/<browser>-<backend>.log`. Returns the pass's name, its log, when it
+/// started and the running node.
+fn spawn_pass(
+    browser: &str,
+    backend: &str,
+    dist: &Path,
+    logs: &Path,
+) -> Result<(String, PathBuf, std::time::Instant, std::process::Child)> {
+    let pass = format!("{browser}-{backend}");
+    let log_path = logs.join(format!("{pass}.log"));
+    let log = std::fs::File::create(&log_path)
+        .map_err(|e| format!("cannot create {}: {e}", log_path.display()))?;
+    let err = log.try_clone().map_err(|e| e.to_string())?;
+    // A server per pass: a browser's idle speculative connections then hold only its own
+    // pass's workers.
+    let server = serve::spawn(dist, 0)?;
+    let url = format!("http://127.0.0.1:{}/", server.port);
+    let child = Command::new("node")
+        .args([
+            "--test",
+            "--test-concurrency=1",
+            "--test-reporter=spec",
+            "tests/e2e/",
+        ])
+        .env("ROTLAB_URL", &url)
+        .env("ROTLAB_BROWSER", browser)
+        .env("ROTLAB_BACKEND", backend)
+        .env("ROTLAB_DIST", dist)
+        .env(
+            "ROTLAB_SCREENSHOTS",
+            root().join("target/screenshots").join(&pass),
+        )
+        .stdout(log)
+        .stderr(err)
+        .current_dir(root())
+        // Its own process group, so a pass over its time limit is stopped whole
+        // (node, each test file's node, their browsers).
+        .process_group(0)
+        .spawn()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    eprintln!("xtask: browser tests on {pass} against {url}");
+    Ok((pass, log_path, std::time::Instant::now(), child))
 }
 
 /// "59 tests: 55 passed, 3 skipped, 1 failed" from the summary of node's spec reporter

@@ -58,14 +58,15 @@ test('the tour: three degrees of freedom, the lock at β = −90°, the notes\' 
   await page.waitForFunction((h) => Math.abs(window.rotlab.state().quaternion[1] - h) < 1e-12, h);
   state = await page.evaluate(() => window.rotlab.state());
   assert.ok(close(state.quaternion, [h, h, 0, 0], 1e-12), JSON.stringify(state.quaternion));
-  // Step 17: Z(π/2), applied to (0, 1, 0) in the apply lab.
-  await step(3);
+  // Step 20: Z(π/2), applied to (0, 1, 0) in the apply lab (after the double cover and the
+  // sphere, ball and belt steps).
+  await step(6);
   await page.waitForFunction((h) => Math.abs(window.rotlab.state().quaternion[3] - h) < 1e-12, h);
   state = await page.evaluate(() => window.rotlab.state());
   assert.ok(close(state.quaternion, [h, 0, 0, h], 1e-12), JSON.stringify(state.quaternion));
   await settle(page);
   await screenshot(page, 'labs-tour-right-hand-rule');
-  // The tour ends where it did: inference, the last of 21 steps.
+  // The tour ends on its closing step (27), which keeps inference's rotation.
   await step(10);
   await page.waitForFunction(() => Math.abs(window.rotlab.state().euler.degrees[2] - 50) < 1e-6);
   assert.deepEqual(errors, []);

@@ -78,8 +78,10 @@ impl Labs {
             LabKind::Tour => {
                 let mut edit = self.tour.controls(ui);
                 self.sync_tour();
-                // The step's lab view plays with its own clock: its controls are here.
+                // The step's lab view plays with its own clock: its controls are here (the
+                // belt's with its own, below).
                 if let tour::TourView::Lab(inner) = self.tour.view()
+                    && inner != LabKind::Belt
                     && let Some(player) = self.player_mut(inner)
                 {
                     ui.separator();
@@ -95,6 +97,16 @@ impl Labs {
                     tour::TourView::Lab(LabKind::Apply) => {
                         ui.separator();
                         edit = edit.or(self.apply.controls(ui, state));
+                    }
+                    // The belt's 360°/720° choice and the compare lab's examples and distances
+                    // are their steps' point too.
+                    tour::TourView::Lab(LabKind::Belt) => {
+                        ui.separator();
+                        edit = edit.or(self.belt.controls(ui));
+                    }
+                    tour::TourView::Lab(LabKind::Compare) => {
+                        ui.separator();
+                        edit = edit.or(self.compare.controls(ui, state));
                     }
                     _ => {}
                 }

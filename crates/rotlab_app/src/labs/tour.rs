@@ -1,7 +1,8 @@
 //! `lab=tour`: a guided sequence of presets for a 50-minute lecture. It follows the notes for
 //! matrices, the plane, Euler angles and gimbal lock, order matters, quaternions and the double
-//! cover, and applying a rotation; intrinsic vs extrinsic, interpolation, keyframes and inference
-//! are rotlab's additions (the notes only pose interpolation and inference as questions). The
+//! cover, and applying a rotation; intrinsic vs extrinsic, the sphere of unit quaternions, the
+//! ball of rotation vectors, the belt trick, interpolation, distances, keyframes, angular velocity
+//! and inference are rotlab's additions (the notes only pose interpolation and inference as questions). The
 //! notes' worked examples are steps of their own (M_{π/6} on (1, 0), Z(π/2) on (0, 1, 0), u = x
 //! with α = π/4), and so are the `notes` lab's sections where the lecture reaches them.
 //!
@@ -76,7 +77,7 @@ fn notes_matrix() -> Target {
     })
 }
 
-const STEPS: [Step; 22] = [
+const STEPS: [Step; 27] = [
     Step {
         title: "One rotation, every view",
         text: "rotlab shows one rotation at a time: as a 3×3 matrix, as three Euler angles and \
@@ -282,6 +283,44 @@ const STEPS: [Step; 22] = [
         setup: Setup::None,
     },
     Step {
+        title: "The sphere of unit quaternions",
+        text: "Every unit quaternion is a point of the sphere S³ in four dimensions. The lab draws the \
+               half with w ≥ 0 as a solid ball (each point at its vector part): its centre is 1, \
+               its surface is w = 0, where q and −q sit at opposite points, and crossing the \
+               surface re-enters at the opposite point. Turning 360° about one axis runs from 1 \
+               to −1, an open path; 720° closes the loop.",
+        formula: "q ~ −q:  SO(3) = S³ / ±1",
+        convention: "xyz",
+        rotation: || axis_degrees(DVec3::Z, 240.0),
+        view: TourView::Lab(LabKind::Sphere),
+        setup: Setup::None,
+    },
+    Step {
+        title: "The ball of rotation vectors",
+        text: "Another map of all rotations: the rotation vector θu, a point in the ball of radius π \
+               (the exponential map). Lines through the centre are the turns about one axis, and \
+               opposite points of the surface (180° about u and about −u) are one rotation. The \
+               surfaces where one Euler angle stays constant fold at gimbal lock: the lock is a \
+               flaw of the coordinates, not of the space, which is smooth there.",
+        formula: "exp: θu → R,  |θu| ≤ π",
+        convention: "xyz",
+        rotation: || degrees_xyz([30.0, 80.0, 40.0]),
+        view: TourView::Lab(LabKind::Ball),
+        setup: Setup::None,
+    },
+    Step {
+        title: "The belt trick",
+        text: "Why 360° is not nothing but 720° is: a ribbon from the wall to the body is twisted by \
+               a full turn of the body. After 720° the ribbon can be untwisted with both ends held \
+               still; after 360° no deformation can do it without turning the body. Choose 360° or \
+               720° and play (or Space) t from 0 to 2.",
+        formula: "720° lifts to a closed loop on S³, 360° to an open one",
+        convention: "xyz",
+        rotation: || Target::Rotation(Rotation::IDENTITY),
+        view: TourView::Lab(LabKind::Belt),
+        setup: Setup::None,
+    },
+    Step {
         title: "The right-hand rule",
         text: "The notes' example: Z(π/2), a quarter turn about z, counter-clockwise seen from \
                the tip of z (thumb along z, fingers curling), takes v = (0, 1, 0) to \
@@ -316,6 +355,18 @@ const STEPS: [Step; 22] = [
         setup: Setup::None,
     },
     Step {
+        title: "How far apart are two rotations?",
+        text: "The distance between rotations A and B is the angle θ of the rotation B·A⁻¹ that takes \
+               one to the other; the chordal and quaternion distances are functions of θ alone. \
+               Subtracting Euler angles is not a distance: press the examples for two rotations \
+               20° apart whose first angles differ by 340°, and a pair near the lock.",
+        formula: "θ = angle(B·A⁻¹),  1 − |q_A·q_B| = 1 − cos(θ/2)",
+        convention: "xyz",
+        rotation: || degrees_xyz([30.0, -20.0, 50.0]),
+        view: TourView::Lab(LabKind::Compare),
+        setup: Setup::None,
+    },
+    Step {
         title: "Keyframes",
         text: "A smooth path through several keyframes: the squad spline passes through every \
                key with a continuous angular velocity, where piecewise slerp (grey) turns a \
@@ -325,6 +376,18 @@ const STEPS: [Step; 22] = [
         convention: "xyz",
         rotation: || Target::Rotation(Rotation::IDENTITY),
         view: TourView::Lab(LabKind::Spline),
+        setup: Setup::None,
+    },
+    Step {
+        title: "Angular velocity",
+        text: "A body spinning at a constant angular velocity ω (world axes) turns by |ω|·t about \
+               the fixed axis ω: R(t) = exp(tω)·R(0). Seen from the body the same spin is \
+               ω_b = Rᵀω. The rotation vector of R(t) does not move at the rate ω unless ω lies \
+               along it. Play (or Space) spins it.",
+        formula: "R(t) = exp(tω) R(0),  ω_b = Rᵀ ω",
+        convention: "xyz",
+        rotation: || degrees_xyz([20.0, -15.0, 35.0]),
+        view: TourView::Lab(LabKind::Spin),
         setup: Setup::None,
     },
     Step {
@@ -355,7 +418,7 @@ const STEPS: [Step; 22] = [
 ];
 
 /// The labs the closing step points to, in the order a course meets them (every lab but the tour).
-const NEXT_LABS: [LabKind; 13] = [
+const NEXT_LABS: [LabKind; 14] = [
     LabKind::TwoD,
     LabKind::Euler,
     LabKind::Compose,
@@ -369,6 +432,7 @@ const NEXT_LABS: [LabKind; 13] = [
     LabKind::Spin,
     LabKind::Belt,
     LabKind::Infer,
+    LabKind::Series,
 ];
 
 /// The tour's state: the step shown.

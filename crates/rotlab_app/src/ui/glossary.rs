@@ -101,31 +101,116 @@ fn pieces(text: &str) -> Vec<(&str, Option<&'static str>)> {
 
 /// `text` with its glossary terms explained; `style` gives a piece its look (the caller's own:
 /// weak for a caption, strong for a heading).
+///
+/// The text is one wrapped label (so it lays out, reads and is found like any other label); a term's
+/// part of it is underlined, hovering it shows the definition, and a tap or a click on it pins the
+/// definition under it until the next click elsewhere.
 pub fn text(ui: &mut Ui, text: &str, style: impl Fn(RichText) -> RichText) {
     let pieces = pieces(text);
     if pieces.iter().all(|(_, d)| d.is_none()) {
         ui.label(style(RichText::new(text)));
         return;
     }
-    ui.horizontal_wrapped(|ui| {
-        ui.spacing_mut().item_spacing.x = 0.0;
-        for (piece, def) in pieces {
-            let Some(def) = def else {
-                ui.label(style(RichText::new(piece)));
-                continue;
-            };
-            let term = ui
-                .add(
-                    egui::Label::new(style(RichText::new(piece)).underline())
-                        .sense(egui::Sense::click()),
-                )
-                .on_hover_text(def);
-            egui::Popup::menu(&term).show(|ui| {
-                ui.set_max_width(280.0);
-                ui.label(def);
-            });
-        }
+    let mut job = egui::text::LayoutJob::default();
+    // The terms as ranges of characters (the galley's cursors count characters).
+    let mut terms = Vec::new();
+    let mut chars = 0;
+    for (piece, def) in &pieces {
+        let n = piece.chars().count();
+        let rich = style(RichText::new(*piece));
+        let rich = if let Some(def) = def {
+            terms.push((chars, chars + n, *def));
+            rich.underline()
+        } else {
+            rich
+        };
+        rich.append_to(
+            &mut job,
+            ui.style(),
+            egui::FontSelection::Default,
+            egui::Align::Center,
+        );
+        chars += n;
+    }
+    // Laid out here rather than added, to know where each term landed in the galley.
+    let (at, galley, response) = egui::Label::new(job)
+        .sense(egui::Sense::click())
+        .selectable(false)
+        .layout_in_ui(ui);
+    response.widget_info(|| {
+        egui::WidgetInfo::labeled(egui::Role::Label, ui.is_enabled(), galley.text())
     });
+    if ui.is_rect_visible(response.rect) {
+        ui.painter().add(egui::epaint::TextShape::new(
+            at,
+            galley.clone(),
+            ui.visuals().text_color(),
+        ));
+    }
+    let origin = at.to_vec2();
+    let rects: Vec<(Vec<egui::Rect>, &str)> = terms
+        .iter()
+        .map(|&(from, to, def)| (term_rects(&galley, from, to, origin), def))
+        .collect();
+    let pinned_id = response.id.with("glossary pinned");
+    let mut pinned: Option<usize> = ui.data(|d| d.get_temp(pinned_id));
+    let pointer = ui.input(|i| i.pointer.interact_pos());
+    let over = |p: egui::Pos2| {
+        rects
+            .iter()
+            .position(|(r, _)| r.iter().any(|r| r.contains(p)))
+    };
+    if let Some(k) = response.hover_pos().and_then(over) {
+        ui.ctx().set_cursor_icon(egui::CursorIcon::Help);
+        if pinned != Some(k) {
+            response.clone().on_hover_text(rects[k].1);
+        }
+    }
+    if ui.input(|i| i.pointer.any_click()) {
+        pinned = if response.clicked() {
+            pointer.and_then(over)
+        } else {
+            None
+        };
+    }
+    ui.data_mut(|d| d.insert_temp(pinned_id, pinned));
+    if let Some((rs, def)) = pinned.and_then(|k| rects.get(k)) {
+        let below = rs
+            .last()
+            .map_or(response.rect.left_bottom(), egui::Rect::left_bottom);
+        egui::Area::new(pinned_id.with("area"))
+            .order(egui::Order::Tooltip)
+            .fixed_pos(below + egui::vec2(0.0, 2.0))
+            .constrain(true)
+            .show(ui.ctx(), |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width(280.0);
+                    ui.label(*def);
+                });
+            });
+    }
+}
+
+/// Where the characters `from..to` of `galley` lie (one rectangle per row), offset by `origin`.
+fn term_rects(
+    galley: &egui::Galley,
+    from: usize,
+    to: usize,
+    origin: egui::Vec2,
+) -> Vec<egui::Rect> {
+    use egui::text::CCursor;
+    let start = galley.pos_from_cursor(CCursor::new(from));
+    let end = galley.pos_from_cursor(CCursor::new(to));
+    let rects = if (start.center().y - end.center().y).abs() < 1.0 {
+        vec![egui::Rect::from_min_max(start.min, end.max)]
+    } else {
+        // The term wraps: the end of the first row and the start of the next.
+        vec![
+            egui::Rect::from_min_max(start.min, egui::pos2(galley.rect.right(), start.max.y)),
+            egui::Rect::from_min_max(egui::pos2(galley.rect.left(), end.min.y), end.max),
+        ]
+    };
+    rects.into_iter().map(|r| r.translate(origin)).collect()
 }
 
 /// A term's look in a caption: the weak text colour.

@@ -154,7 +154,7 @@ fn convention(harness: &Harness<'_, RotlabApp>) -> EulerConvention {
 
 fn assert_step(harness: &Harness<'_, RotlabApp>, k: usize) {
     let shown = text(harness, "step ");
-    assert_eq!(shown, format!("step {k} of 22"));
+    assert_eq!(shown, format!("step {k} of 27"));
 }
 
 #[test]
@@ -299,8 +299,8 @@ fn tour_worked_examples() {
         &harness,
         "2 (where a goes) + 1 (b on a circle) + 0 (c) = 3"
     ));
-    press_n(&mut harness, 12);
-    assert_step(&harness, 17);
+    press_n(&mut harness, 15);
+    assert_step(&harness, 20);
     let quarter = Rotation::elementary(Axis::Z, std::f64::consts::FRAC_PI_2);
     assert!(rotation(&harness).approx_eq(&quarter, 1e-15));
     assert!(common::shows(
@@ -350,12 +350,12 @@ fn labs_tour_snapshot() {
 fn tour_every_step_renders_and_n_stops_at_the_end() {
     // Every step's text and view is drawn (a glyph the fonts lack would panic here).
     let mut harness = app("lab=tour&lecture=1");
-    for k in 1..=22 {
+    for k in 1..=27 {
         assert_step(&harness, k);
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    assert_step(&harness, 22);
+    assert_step(&harness, 27);
     // The closing step says where to go next: every lab by name, each a link that opens it.
     assert_eq!(text(&harness, "Where to go"), "Where to go next");
     for lab in rotlab_app::state::LabKind::ALL {
@@ -363,6 +363,8 @@ fn tour_every_step_renders_and_n_stops_at_the_end() {
             assert!(common::shows(&harness, lab.title()), "{}", lab.title());
         }
     }
+    harness.get_by_label("All steps").scroll_to_me();
+    settle(&mut harness);
     harness.get_by_label("All steps").click();
     settle(&mut harness);
     harness.get_by_label("4. Euler angles").scroll_to_me();
@@ -444,8 +446,8 @@ fn every_lab_opens_paused() {
 #[test]
 fn the_tours_closing_step_opens_a_lab_by_name() {
     let mut harness = app("lab=tour");
-    press_n(&mut harness, 21);
-    assert_step(&harness, 22);
+    press_n(&mut harness, 26);
+    assert_step(&harness, 27);
     harness.get_by_label("Rotations of the plane").click();
     settle(&mut harness);
     assert_eq!(

@@ -316,7 +316,7 @@ fn on_a_phone_the_lock_warning_sits_by_the_sliders() {
         harness.key_press(egui::Key::N);
         settle(&mut harness);
     }
-    assert_eq!(label_text(&harness, "step "), "step 6 of 22");
+    assert_eq!(label_text(&harness, "step "), "step 6 of 27");
     harness.get_by_label("Rotation views").click();
     settle(&mut harness);
     let slider = |name: &str| harness.get_by_role_and_label(Role::Slider, name).rect();

@@ -334,7 +334,8 @@ impl Overlay {
     }
 
     /// A text line at the bottom left of the view (`line` 0 is the lowest).
-    /// A caption wider than the view is set smaller (down to [`MIN_CAPTION_SIZE`]) and then wrapped.
+    /// A caption wider than the view is set smaller (down to [`MIN_CAPTION_SIZE`]) and then wrapped;
+    /// one that would still print over another text is left out.
     pub fn caption(&self, line: usize, text: &str, color: Color32) {
         let color = self.ink(color);
         let room = (self.rect.width() - 16.0).max(8.0);
@@ -353,6 +354,16 @@ impl Overlay {
                 .layout(text.to_owned(), egui::FontId::monospace(size), color, room);
         let corner = self.rect.left_bottom() + Vec2::new(8.0, -6.0 - 18.0 * line as f32);
         let rect = Rect::from_min_size(corner - Vec2::new(0.0, galley.size().y), galley.size());
+        // A caption that would print over a text already there (a scene label in a small view)
+        // is left out: what it says is also in the lab's panel.
+        if self
+            .texts
+            .borrow()
+            .iter()
+            .any(|t| t.shrink(1.0).intersects(rect.shrink(1.0)))
+        {
+            return;
+        }
         self.texts.borrow_mut().push(rect);
         self.painter.galley(rect.min, galley, color);
     }

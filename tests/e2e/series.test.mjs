@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, open, closeAll, settle, screenshot } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, chromiumOnly } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const AIRCRAFT = fs.readFileSync(path.resolve(here, '../../assets/series/aircraft-loop.csv'), 'utf8');
@@ -80,7 +80,7 @@ function find(png, rgb, [x0, y0, x1, y1]) {
   return n > 40 ? { x: sx / n, y: sy / n } : null;
 }
 
-test('the phone: synthetic device orientation drives the body, upright is the lock of ZXY', async () => {
+test('the phone: synthetic device orientation drives the body, upright is the lock of ZXY', { skip: chromiumOnly('the DevTools protocol\'s DeviceOrientation override') }, async () => {
   const { page, errors } = await open(browser, { fragment: 'lab=series' });
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('DeviceOrientation.setDeviceOrientationOverride', { alpha: 30, beta: 0, gamma: 0 });

@@ -2,14 +2,13 @@
 // and the Euler angles a link, rotlab.set or a tour step gives are the ones shown and reported.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, openTouch, closeAll, settle, screenshot, chromiumOnly } from './harness.mjs';
+import { launch, open, openTouch, closeAll, settle, screenshot, chromiumOnly, state } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
 afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
-const state = (page) => page.evaluate(() => window.rotlab.state());
 /// Waits for the next frame: a drag is a press, moves and a release in frames of their own (on a
 /// loaded machine a browser may otherwise hand the page all of them between two frames).
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

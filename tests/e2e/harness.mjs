@@ -163,6 +163,12 @@ export async function openTouch(browser, { fragment = '', viewport = { width: 39
   return { page, context, errors, touch };
 }
 
+/// `rotlab.state()` of a page.
+export const state = (page) => page.evaluate(() => window.rotlab.state());
+
+/// `rotlab.set(fragment)` on a page: `null` or the error message.
+export const set = (page, fragment) => page.evaluate((f) => window.rotlab.set(f), fragment);
+
 /// Makes egui repaint (it is reactive) and waits for the frame to be presented.
 export async function settle(page) {
   await page.mouse.move(5, 5);

@@ -2,7 +2,7 @@
 // fragment, Euler ranges of proper conventions, gimbal lock, and screenshots on a projector and a phone.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot, distinctColours } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, distinctColours, state } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -10,7 +10,6 @@ afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
 const close = (a, b, tol, what) => assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b}`);
-const state = (page) => page.evaluate(() => window.rotlab.state());
 
 test('conv=ZYX re-expresses the same rotation and is written back to the fragment', async () => {
   const { page, errors } = await open(browser, { fragment: 'euler=xyz,30,20,10' });

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, open, closeAll, settle, screenshot, chromiumOnly } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, chromiumOnly, state, set } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const AIRCRAFT = fs.readFileSync(path.resolve(here, '../../assets/series/aircraft-loop.csv'), 'utf8');
@@ -17,8 +17,6 @@ before(async () => { browser = await launch(); });
 afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
-const state = (page) => page.evaluate(() => window.rotlab.state());
-const set = (page, f) => page.evaluate((s) => window.rotlab.set(s), f);
 
 test('loadSeries by paste, state().series, t= scrubbing', async () => {
   const { page, errors } = await open(browser);

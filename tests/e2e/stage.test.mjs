@@ -3,14 +3,13 @@
 // fragment keys (so an embed can set them) and by rotlab.set.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, state } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
 afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
-const state = (page) => page.evaluate(() => window.rotlab.state());
 const degrees = async (page) => (await state(page)).euler.degrees;
 /// The tour's step 6 (gimbal lock) and step 7 (the lock at β = −90°) are given by Euler angles in
 /// x-y-z, shown exactly: they tell which step is on.

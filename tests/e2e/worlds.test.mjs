@@ -3,15 +3,13 @@
 // scene while the body does not move), and rotlab.identify, the convention detective.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, open, closeAll, settle, screenshot } from './harness.mjs';
+import { launch, open, closeAll, settle, screenshot, state, set } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
 afterEach(closeAll);
 after(async () => { await browser?.close(); });
 
-const state = (page) => page.evaluate(() => window.rotlab.state());
-const set = (page, f) => page.evaluate((s) => window.rotlab.set(s), f);
 
 /// Pixels that differ (any channel by more than 40) between two screenshots, in the scene's half.
 function changed(a, b) {

@@ -269,22 +269,26 @@ pub fn apply_style(ctx: &egui::Context, lecture: bool, dark: bool) {
         ctx.set_theme(theme);
     }
     // Text and secondary text readable in both themes (palette: at least 4.5:1).
-    for (theme, text, weak) in [
+    // The warnings' red too: egui's pure red is 4.3:1 on the dark panel and 3.8:1 on the light one.
+    for (theme, text, weak, error) in [
         (
             egui::Theme::Dark,
             crate::palette::TEXT_ON_DARK,
             crate::palette::WEAK_TEXT_ON_DARK,
+            crate::palette::ERROR_ON_DARK,
         ),
         (
             egui::Theme::Light,
             crate::palette::TEXT_ON_LIGHT,
             crate::palette::WEAK_TEXT_ON_LIGHT,
+            crate::palette::ERROR_ON_LIGHT,
         ),
     ] {
         if ctx.style_of(theme).visuals.weak_text_color != Some(weak) {
             ctx.style_mut_of(theme, |style| {
                 style.visuals.widgets.noninteractive.fg_stroke.color = text;
                 style.visuals.weak_text_color = Some(weak);
+                style.visuals.error_fg_color = error;
                 // A visible focus ring for keyboard users: egui draws a focused widget with
                 // its `active` look; a 2-point outline in the selection colour.
                 let ring = style.visuals.selection.stroke.color;
@@ -330,7 +334,11 @@ mod tests {
             let style = ctx.global_style();
             let v = &style.visuals;
             assert_eq!(v.dark_mode, dark);
-            for (what, color) in [("text", v.text_color()), ("weak", v.weak_text_color())] {
+            for (what, color) in [
+                ("text", v.text_color()),
+                ("weak", v.weak_text_color()),
+                ("error", v.error_fg_color),
+            ] {
                 let ratio = contrast_ratio(color, v.panel_fill);
                 assert!(
                     ratio >= 4.5,

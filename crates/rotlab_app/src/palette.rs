@@ -191,6 +191,20 @@ pub const AXIS_ON_LIGHT: [Color32; 3] = [
 pub const GIMBAL_NEAR: Color32 = Color32::from_rgb(230, 160, 30);
 pub const GIMBAL_CLEAR: Color32 = Color32::from_rgb(60, 160, 80);
 
+/// The gimbal meter's fill, under the bar's text in the theme's text colour: dark fills under the
+/// dark theme's light text and light fills under the light theme's dark text, each at least
+/// 4.5:1 against it (the bright [`GIMBAL_NEAR`] and [`GIMBAL_CLEAR`] measured 2.4:1 under the
+/// dark theme's text on the rendered frame).
+#[must_use]
+pub fn gimbal_bar_fill(near: bool, dark: bool) -> Color32 {
+    match (near, dark) {
+        (true, true) => Color32::from_rgb(110, 62, 0),
+        (false, true) => Color32::from_rgb(20, 85, 35),
+        (true, false) => Color32::from_rgb(245, 200, 120),
+        (false, false) => Color32::from_rgb(140, 210, 150),
+    }
+}
+
 // The labs.
 
 /// Colours of the compared methods / paths (sRGB). The first two are the scene's rotation axis
@@ -236,6 +250,9 @@ pub const WEAK_TEXT_ON_DARK: Color32 = Color32::from_gray(140);
 /// Text, and secondary text, on the light theme's panel (egui's grey 248): 10.4:1 and 5.2:1.
 pub const TEXT_ON_LIGHT: Color32 = Color32::from_gray(60);
 pub const WEAK_TEXT_ON_LIGHT: Color32 = Color32::from_gray(105);
+/// The warnings' red (gimbal lock, bad input) on each theme's panel: 5.6:1 and 6.2:1.
+pub const ERROR_ON_DARK: Color32 = Color32::from_rgb(255, 90, 90);
+pub const ERROR_ON_LIGHT: Color32 = Color32::from_rgb(190, 0, 0);
 
 /// The relative luminance of an sRGB colour (WCAG 2.x), 0 for black to 1 for white.
 #[must_use]
@@ -419,6 +436,22 @@ mod tests {
         for hex in SAFE_HEX {
             let ratio = contrast_ratio(color32_from_hex(hex), BACKGROUND);
             assert!(ratio >= 4.5, "{hex:06x}: {ratio:.2}:1");
+        }
+    }
+
+    /// The gimbal bar's text reads on its fill in every theme, lecture mode's included.
+    #[test]
+    fn the_gimbal_bar_text_reads_on_its_fill() {
+        for near in [false, true] {
+            for (dark, texts) in [
+                (true, [TEXT_ON_DARK, LECTURE_TEXT_ON_DARK]),
+                (false, [TEXT_ON_LIGHT, LECTURE_TEXT_ON_LIGHT]),
+            ] {
+                for text in texts {
+                    let ratio = contrast_ratio(text, gimbal_bar_fill(near, dark));
+                    assert!(ratio >= 4.5, "near {near}, dark {dark}: {ratio:.2}:1");
+                }
+            }
         }
     }
 

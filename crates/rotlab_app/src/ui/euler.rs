@@ -237,10 +237,8 @@ fn gimbal_meter(ui: &mut egui::Ui, snapshot: &Snapshot, beta_degrees: f64, radia
     let near = margin < GIMBAL_GRADING_DEGREES;
     let fill = if warned {
         ui.visuals().error_fg_color
-    } else if near {
-        crate::palette::GIMBAL_NEAR
     } else {
-        crate::palette::GIMBAL_CLEAR
+        crate::palette::gimbal_bar_fill(near, ui.visuals().dark_mode)
     };
     #[expect(
         clippy::cast_possible_truncation,

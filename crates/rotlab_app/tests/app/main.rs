@@ -4,6 +4,7 @@
 //! One binary instead of one per file: each would link wgpu, egui and kittest again, which was most
 //! of a cold CI run. Run one module with `cargo test -p rotlab_app --test app scene_handles`.
 
+mod colour;
 mod common;
 
 mod edit_stream;

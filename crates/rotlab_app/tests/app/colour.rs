@@ -30,10 +30,17 @@ fn panel_contrasts(harness: &mut Harness<'_, RotlabApp>) -> Vec<(f32, String)> {
         if !panel.contains_rect(rect) || rect.width() < 4.0 || rect.height() < 6.0 {
             continue;
         }
-        let (x0, y0) = ((rect.min.x * ppp) as u32, (rect.min.y * ppp) as u32);
+        // Pixels of the rectangle (inside the window, so non-negative and within the image).
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "a point inside the window, in pixels"
+        )]
+        let px = |v: f32| (v * ppp).max(0.0) as u32;
+        let (x0, y0) = (px(rect.min.x), px(rect.min.y));
         let (x1, y1) = (
-            ((rect.max.x * ppp) as u32).min(image.width()),
-            ((rect.max.y * ppp) as u32).min(image.height()),
+            px(rect.max.x).min(image.width()),
+            px(rect.max.y).min(image.height()),
         );
         let mut counts = std::collections::HashMap::<[u8; 3], usize>::new();
         for y in y0..y1 {

@@ -8,12 +8,21 @@
 //   rotlab.project([x,y,z])   [x, y] CSS pixels of a world point in the main scene (null if behind the camera)
 // The live region #rotlab_live says `rotlab.state().describe` to screen readers (throttled, below).
 // A parent page (rotlab in an iframe) uses the same API through postMessage; see README "Embedding".
-import init, { WebHandle } from './pkg/rotlab.js';
+//
+// Two builds of one app (README "Two builds"): a lean one with wgpu's WebGPU backend only, and one
+// that can also draw with WebGL2. The page asks for a WebGPU adapter (for at most
+// ADAPTER_TIMEOUT_MS) and imports one build; `?backend=webgl2` or `?backend=webgpu` picks one.
+const BUILDS = {
+  webgpu: { glue: './pkg/rotlab.js', wasm: './pkg/rotlab_bg.wasm' },
+  webgl2: { glue: './pkg/rotlab_webgl.js', wasm: './pkg/rotlab_webgl_bg.wasm' },
+};
+const ADAPTER_TIMEOUT_MS = 1500;
 
 const status = document.getElementById('rotlab_status');
-const canvas = document.getElementById('rotlab_canvas');
+let canvas = document.getElementById('rotlab_canvas');
 let handle = null;
 let wasm = null;
+let running = null; // the build that started: 'webgpu' or 'webgl2'
 let resolveReady;
 let rejectReady;
 
@@ -40,12 +49,50 @@ function showMessage(text, withReload) {
   }
 }
 
-async function hasWebGpuOrWebGl2() {
+// Whether the browser hands out a WebGPU adapter within ADAPTER_TIMEOUT_MS.
+async function webGpuAdapter() {
+  if (!navigator.gpu) return false;
+  const timeout = new Promise((resolve) => { setTimeout(() => resolve(null), ADAPTER_TIMEOUT_MS); });
   try {
-    if (navigator.gpu && await navigator.gpu.requestAdapter()) return true;
+    return !!(await Promise.race([navigator.gpu.requestAdapter(), timeout]));
   } catch {
-    // fall through to WebGL2
+    return false;
   }
+}
+
+// Imports `build`'s glue, fetches and instantiates its wasm, and starts the app on the canvas.
+async function startBuild(build) {
+  // The wasm's download starts beside the glue's, not after it; the glue compiles it while it
+  // streams in (`WebAssembly.instantiateStreaming`, as the server says `application/wasm`).
+  const response = fetch(new URL(BUILDS[build].wasm, import.meta.url));
+  response.catch(() => {}); // a failed fetch is reported by the glue below
+  const glue = await import(BUILDS[build].glue);
+  wasm = await glue.default({ module_or_path: response });
+  performance.mark('rotlab-wasm');
+  handle = new glue.WebHandle();
+  await handle.start(canvas, build, fragment());
+  running = build;
+  performance.mark('rotlab-started');
+}
+
+// A canvas that has had one kind of context cannot get another: the fallback needs a fresh one.
+function freshCanvas() {
+  const fresh = canvas.cloneNode(false);
+  canvas.replaceWith(fresh);
+  canvas = fresh;
+}
+
+// The service worker caches the build this page runs (and only that one): it may not have
+// controlled the page yet when the build was fetched.
+function keepBuildOffline(build) {
+  if (!('serviceWorker' in navigator) || window.location.protocol === 'file:') return;
+  navigator.serviceWorker.ready
+    .then((registration) => registration.active?.postMessage({ rotlab: 1, method: 'cache-build', build }))
+    .catch(() => {});
+}
+
+async function hasWebGpuOrWebGl2() {
+  if (await webGpuAdapter()) return true;
   try {
     return !!document.createElement('canvas').getContext('webgl2');
   } catch {
@@ -183,6 +230,7 @@ window.addEventListener('message', async (event) => {
 
 function waitForFirstFrame() {
   if (handle.frames() >= 1) {
+    performance.mark('rotlab-first-frame');
     // One more animation frame so the first frame is on screen, not just submitted.
     requestAnimationFrame(() => { status.className = 'hidden'; resolveReady(); scheduleAnnouncement(); });
   } else {
@@ -201,13 +249,22 @@ function watchForPanic() {
 
 async function main() {
   const backend = new URLSearchParams(window.location.search).get('backend') || 'auto';
+  const forced = backend === 'webgpu' || backend === 'webgl2';
+  const build = forced ? backend : (await webGpuAdapter()) ? 'webgpu' : 'webgl2';
+  performance.mark('rotlab-build-picked');
   try {
-    wasm = await init();
-    handle = new WebHandle();
-    await handle.start(canvas, backend, fragment());
+    try {
+      await startBuild(build);
+    } catch (e) {
+      // An adapter but no device or surface: on automatic, the WebGL2 build gets its chance.
+      if (forced || build === 'webgl2') throw e;
+      console.warn('rotlab: WebGPU did not start, falling back to WebGL2:', e);
+      handle = null;
+      freshCanvas();
+      await startBuild('webgl2');
+    }
   } catch (e) {
-    // Only now ask why: probing WebGPU and WebGL2 up front would cost every visitor an extra
-    // adapter request before the app can start.
+    // Only now ask why: probing WebGL2 up front would cost every visitor a context it never uses.
     if (!(await hasWebGpuOrWebGl2())) {
       showMessage('rotlab needs WebGPU or WebGL2, and this browser offers neither. ' +
         'Try a current Chrome, Edge, Firefox or Safari, or enable hardware acceleration.', false);
@@ -223,6 +280,7 @@ async function main() {
   window.addEventListener('hashchange', (event) => handle.hash_changed(fragment(event.newURL)));
   waitForFirstFrame();
   watchForPanic();
+  ready.then(() => keepBuildOffline(running));
 }
 
 // Offline: once visited, the service worker serves the page without a network.

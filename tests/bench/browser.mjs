@@ -3,6 +3,8 @@
 //
 //   ROTLAB_URL  rotlab's dist/ served on loopback     HELLO_URL  the bare eframe + wgpu page
 //   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
+// rotlab is loaded cold as a browser with WebGPU loads it (its WebGPU-only build on automatic) and
+// with `?backend=webgl2` (the WebGL2 build); the drag and idle figures are of the first.
 import { launch } from '../e2e/harness.mjs';
 
 const ROTLAB_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
@@ -13,6 +15,14 @@ const VIEWPORT = { width: 1280, height: 720 };
 const DRAG_FRAMES = 300;
 const TRACED_FRAMES = 150;
 const IDLE_MS = 5000;
+
+// The loader's performance marks on the way to the first frame (web/rotlab.js), in order.
+const MARKS = [
+  ['picked', 'rotlab-build-picked'],
+  ['wasm', 'rotlab-wasm'],
+  ['started', 'rotlab-started'],
+  ['first_frame', 'rotlab-first-frame'],
+];
 
 // Runs before the page's scripts: notes `performance.now()` (ms since navigation start) the moment
 // `rotlab.ready` resolves, whenever the loader assigns `window.rotlab`.
@@ -42,12 +52,14 @@ function watch(page) {
   return errors;
 }
 
-function url(base) {
-  return BACKEND ? `${base}?backend=${BACKEND}` : base;
+function url(base, backend = BACKEND) {
+  return backend ? `${base}?backend=${backend}` : base;
 }
 
 /// One cold load: a fresh context (empty cache, no service worker) with the cache disabled too.
-async function coldLoad(browser, base) {
+/// Returns the ms from navigation to `rotlab.ready` and to each of the loader's marks, and the
+/// wasm files the page fetched.
+async function coldLoad(browser, base, backend) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   try {
     const page = await context.newPage();
@@ -55,10 +67,13 @@ async function coldLoad(browser, base) {
     await cdp.send('Network.enable');
     await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
     const errors = watch(page);
+    const wasm = new Set();
+    context.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.add(new URL(r.url()).pathname.split('/').pop()); });
     await page.addInitScript(recordReady);
-    await page.goto(url(base));
+    await page.goto(url(base, backend));
     await ready(page, errors);
-    return await page.evaluate(() => window.__benchReadyMs);
+    const marks = await page.evaluate((names) => Object.fromEntries(names.map(([key, name]) => [key, performance.getEntriesByName(name)[0]?.startTime])), MARKS);
+    return { ready: await page.evaluate(() => window.__benchReadyMs), marks, wasm: [...wasm] };
   } finally {
     await context.close();
   }
@@ -76,13 +91,19 @@ function median(values) {
   return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
 }
 
-async function loads(browser, base, key) {
-  const times = [];
-  for (let i = 0; i < LOADS; i++) times.push(await coldLoad(browser, base));
-  console.error(`bench: ${key} loads (ms): ${times.map((t) => t.toFixed(0)).join(' ')}`);
+async function loads(browser, base, key, backend = BACKEND) {
+  const runs = [];
+  for (let i = 0; i < LOADS; i++) runs.push(await coldLoad(browser, base, backend));
+  const times = runs.map((r) => r.ready);
+  console.error(`bench: ${key} loads (ms): ${times.map((t) => t.toFixed(0)).join(' ')}; wasm fetched: ${[...new Set(runs.flatMap((r) => r.wasm))].join(', ')}`);
   console.log(`${key}_ms=${median(times).toFixed(0)}`);
   console.log(`${key}_min_ms=${Math.min(...times).toFixed(0)}`);
   console.log(`${key}_max_ms=${Math.max(...times).toFixed(0)}`);
+  console.log(`${key}_wasm=${[...new Set(runs.flatMap((r) => r.wasm))].join(',')}`);
+  for (const [mark] of MARKS) {
+    const at = runs.map((r) => r.marks[mark]).filter((t) => t !== undefined);
+    if (at.length) console.log(`${key}_${mark}_ms=${median(at).toFixed(0)}`);
+  }
 }
 
 /// Drags the body (orbit on the scene, right of the panel) until ≥ DRAG_FRAMES frames were drawn,
@@ -220,6 +241,8 @@ function printTrace(prefix, { cpu, wall }) {
 const browser = await launch();
 try {
   await loads(browser, ROTLAB_URL, 'ready');
+  // The WebGL2 build, as a browser without WebGPU loads it.
+  await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');
   if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
   await dragAndIdle(browser);
 } finally {

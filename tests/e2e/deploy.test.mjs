@@ -19,8 +19,11 @@ import { launch } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(here, '../../dist'));
-// The files a page is made of; each differs between the two builds.
-const MARKED = ['index.html', 'rotlab.js', 'pkg/rotlab.js', 'pkg/rotlab_bg.wasm'];
+// The files a page is made of (on ?backend=webgl2: the WebGL2 build's glue and wasm); each
+// differs between the two builds A and B.
+const MARKED = ['index.html', 'rotlab.js', 'pkg/rotlab_webgl.js', 'pkg/rotlab_webgl_bg.wasm'];
+// The WebGPU build's files, which that page never uses: no cache may hold them.
+const UNUSED = ['pkg/rotlab.js', 'pkg/rotlab_bg.wasm'];
 const TYPES = {
   html: 'text/html', js: 'text/javascript', wasm: 'application/wasm', css: 'text/css',
   svg: 'image/svg+xml', webmanifest: 'application/manifest+json', obj: 'text/plain',
@@ -40,8 +43,8 @@ function makeBuild(tag) {
   const edit = (rel, change) => fs.writeFileSync(path.join(dir, rel), change(fs.readFileSync(path.join(dir, rel))));
   edit('index.html', (b) => Buffer.from(String(b).replace('</head>', `  <meta name="rotlab-e2e-build" content="${tag}">\n</head>`)));
   edit('rotlab.js', (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
-  edit('pkg/rotlab.js', (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
-  edit('pkg/rotlab_bg.wasm', (b) => Buffer.concat([b, customSection('rotlab-e2e-build', tag)]));
+  edit('pkg/rotlab_webgl.js', (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
+  edit('pkg/rotlab_webgl_bg.wasm', (b) => Buffer.concat([b, customSection('rotlab-e2e-build', tag)]));
   let sw = String(fs.readFileSync(path.join(dir, 'sw.js')));
   const build = /const BUILD = '([^']*)'/.exec(sw)?.[1];
   assert.ok(build && build !== '__ROTLAB_BUILD__', 'dist/sw.js has its build id filled in');
@@ -93,8 +96,8 @@ function pageHashes(page) {
   }, MARKED);
 }
 
-/// SHA-256 of each marked file in the cache named `name`.
-function cacheHashes(page, name) {
+/// SHA-256 of each marked file in the cache named `name` (null where it holds none).
+function cacheHashes(page, name, files = MARKED) {
   return page.evaluate(async ({ files, name }) => {
     const cache = await caches.open(name);
     const out = {};
@@ -105,7 +108,7 @@ function cacheHashes(page, name) {
       out[rel] = [...new Uint8Array(await crypto.subtle.digest('SHA-256', bytes))].map((b) => b.toString(16).padStart(2, '0')).join('');
     }
     return out;
-  }, { files: MARKED, name });
+  }, { files, name });
 }
 
 const rotlabCaches = (page) => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('rotlab-')));
@@ -126,6 +129,8 @@ test('a new build served over an old one replaces the service worker cache witho
   await page.evaluate(() => window.rotlab.ready);
   await page.evaluate(() => navigator.serviceWorker.ready);
   await page.waitForFunction(() => !!navigator.serviceWorker.controller);
+  // The loader asks the worker to cache the build it runs once it is ready.
+  await page.waitForFunction(async ({ name, wasm }) => !!(await (await caches.open(name)).match(wasm)), { name: A.cache, wasm: MARKED[3] }, { polling: 100, timeout: 10000 });
   assert.deepEqual(await rotlabCaches(page), [A.cache]);
   assert.deepEqual(await cacheHashes(page, A.cache), A.sha);
   assert.equal(await runningBuild(page), 'A');
@@ -145,6 +150,7 @@ test('a new build served over an old one replaces the service worker cache witho
   });
   // B's cache holds B's files only, although the HTTP cache still held A's (max-age=3600).
   assert.deepEqual(await cacheHashes(page, B.cache), B.sha, "B's cache has B's files");
+  assert.deepEqual(await cacheHashes(page, B.cache, UNUSED), { [UNUSED[0]]: null, [UNUSED[1]]: null }, 'nor the unused WebGPU build');
   assert.deepEqual(await rotlabCaches(page), [B.cache], "A's cache is deleted");
   assert.equal(await runningBuild(page), 'A', 'the open page runs on');
   const hash = await page.evaluate(() => window.location.hash);

@@ -189,7 +189,7 @@ test('offline: after one visit the service worker serves the page with the serve
   await page.waitForFunction(async () => (await caches.keys()).some((k) => k.startsWith('rotlab-')));
   await page.waitForFunction(async () => {
     const cache = await caches.open((await caches.keys()).find((k) => k.startsWith('rotlab-')));
-    return !!(await cache.match('pkg/rotlab_bg.wasm'));
+    return !!(await cache.match('pkg/rotlab_webgl_bg.wasm'));
   });
   await new Promise((r) => { server.close(r); for (const s of sockets) s.destroy(); });
   await page.reload();
@@ -235,7 +235,7 @@ test('a panic shows a visible message with a reload link over the last frame', a
   // The release app offers no way to panic on purpose, so the test stands in for eframe's panic
   // handler: the served wasm-bindgen glue reports a panic message once `window.__test_panic` is set.
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-  await context.route('**/pkg/rotlab.js', async (route) => {
+  await context.route('**/pkg/rotlab*.js', async (route) => { // either build's glue
     const response = await route.fetch();
     const body = `${await response.text()}
 WebHandle.prototype.panic_message = function () { return window.__test_panic; };`;

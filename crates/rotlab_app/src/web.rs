@@ -27,8 +27,9 @@ impl WebHandle {
         }
     }
 
-    /// Starts the app on `canvas`. `backend` is "webgpu", "webgl2" or anything else for automatic;
-    /// `fragment` is the initial URL fragment (without `#`).
+    /// Starts the app on `canvas`. `backend` is "webgpu", "webgl2" or anything else for automatic
+    /// (WebGL2 only in a build with the `webgl` feature; the loader starts each build on its own
+    /// backend); `fragment` is the initial URL fragment (without `#`).
     ///
     /// # Errors
     /// When no graphics backend can be created (the loader then shows a plain message).

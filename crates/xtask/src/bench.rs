@@ -77,7 +77,9 @@ struct Sizes {
 
 /// Everything one run measured.
 struct Measured {
+    /// The WebGPU-only build (what a browser with WebGPU loads) and the WebGL2-capable one.
     rotlab_wasm: Sizes,
+    webgl_wasm: Sizes,
     hello_wasm: Sizes,
     /// Files in `dist/`, their raw bytes, the sum of their gzip -9 sizes, and the bytes sent
     /// with the precompressed `.br` copies.
@@ -109,6 +111,7 @@ pub(crate) fn run(args: &[String]) -> Result {
 
     eprintln!("xtask: bench: compressing");
     let rotlab_wasm = sizes(&dist.join("pkg/rotlab_bg.wasm"), true)?;
+    let webgl_wasm = sizes(&dist.join("pkg/rotlab_webgl_bg.wasm"), true)?;
     let hello_wasm = sizes(&hello.join("pkg/hello_bg.wasm"), true)?;
     let transfer = transfer(&dist)?;
     let browser = browser(&dist, &hello)?;
@@ -116,6 +119,7 @@ pub(crate) fn run(args: &[String]) -> Result {
     let pick_us = picking()?;
     let m = Measured {
         rotlab_wasm,
+        webgl_wasm,
         hello_wasm,
         dist: transfer,
         browser,
@@ -148,13 +152,15 @@ pub(crate) fn run(args: &[String]) -> Result {
         &mut out,
         format!(
             "summary: wasm_gzip_kb={} ready_ms={} hello_ready_ms={} frame_ms_p50={} \
-             frame_ms_p95={} idle_frames={}",
+             frame_ms_p95={} idle_frames={} webgl_wasm_gzip_kb={} webgl_ready_ms={}",
             m.rotlab_wasm.gzip.div_ceil(1024),
             m.browser("ready_ms"),
             m.browser("hello_ready_ms"),
             m.browser("frame_ms_p50"),
             m.browser("frame_ms_p95"),
             m.browser("idle_frames"),
+            m.webgl_wasm.gzip.div_ceil(1024),
+            m.browser("webgl_ready_ms"),
         ),
     )
 }
@@ -171,23 +177,18 @@ fn table(m: &Measured) -> Table {
         )
     };
     let (files, raw, gz, served) = m.dist;
+    let sizes = |s: &Sizes| format!("{} / {} / {}", mib(s.raw), mib(s.gzip), mib(s.brotli));
     table.row(
-        "wasm raw",
-        &mib(m.rotlab_wasm.raw),
-        &mib(m.hello_wasm.raw),
+        "wasm of the WebGPU build (what a browser with WebGPU loads): raw / gzip -9 / brotli q11",
+        &sizes(&m.rotlab_wasm),
+        &sizes(&m.hello_wasm),
+        "gzip ≤ 1.20 MiB",
+    );
+    table.row(
+        "wasm of the WebGL2 build (?backend=webgl2, or no WebGPU adapter): raw / gzip / brotli",
+        &sizes(&m.webgl_wasm),
         "",
-    );
-    table.row(
-        "wasm gzip -9",
-        &mib(m.rotlab_wasm.gzip),
-        &mib(m.hello_wasm.gzip),
-        "≤ 2.00 MiB",
-    );
-    table.row(
-        "wasm brotli (q11)",
-        &mib(m.rotlab_wasm.brotli),
-        &mib(m.hello_wasm.brotli),
-        "≤ 1.50 MiB",
+        "gzip ≤ 2.00 MiB, brotli ≤ 1.50",
     );
     table.row(
         &format!("dist/ transfer: {files} files, sum of per-file gzip -9 (raw)"),
@@ -202,11 +203,41 @@ fn table(m: &Measured) -> Table {
         "",
     );
     table.row(
-        &format!("ready ms: navigation → rotlab.ready, median of {LOADS} cold loads (min–max)"),
+        &format!(
+            "ready ms: navigation → rotlab.ready, median of {LOADS} cold loads (min–max); \
+             WebGPU build ({})",
+            m.browser("ready_wasm")
+        ),
         &range("ready"),
         &range("hello_ready"),
+        "≤ 400",
+    );
+    table.row(
+        &format!(
+            "  the same for the WebGL2 build, ?backend=webgl2 ({})",
+            m.browser("webgl_ready_wasm")
+        ),
+        &range("webgl_ready"),
+        "",
         "≤ 1000",
     );
+    for (key, build) in [("ready", "WebGPU"), ("webgl_ready", "WebGL2")] {
+        table.row(
+            &format!(
+                "  {build} build, median ms from navigation: build picked / wasm instantiated / \
+                 app started / first frame submitted"
+            ),
+            &format!(
+                "{} / {} / {} / {}",
+                m.browser(&format!("{key}_picked_ms")),
+                m.browser(&format!("{key}_wasm_ms")),
+                m.browser(&format!("{key}_started_ms")),
+                m.browser(&format!("{key}_first_frame_ms"))
+            ),
+            "",
+            "",
+        );
+    }
     frame_rows(&mut table, m);
     table.row(
         &format!(

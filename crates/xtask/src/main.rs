@@ -1,8 +1,9 @@
 //! `cargo xtask <command>`: build the web bundle, serve it, run every check.
 //!
-//! - `build` (alias `dist`): wasm32 release build, wasm-bindgen (as a library, no CLI download),
-//!   and a static `dist/` that works from any static host and from a sub-path, with `.br` and
-//!   `.gz` copies beside every file of at least 1 KiB that compresses (`compress.rs`).
+//! - `build` (alias `dist`): the two wasm32 release builds (WebGPU only, and WebGL2-capable;
+//!   `WEB_BUILDS`), wasm-bindgen (as a library, no CLI download), and a static `dist/` that works
+//!   from any static host and from a sub-path, with `.br` and `.gz` copies beside every file of at
+//!   least 1 KiB that compresses (`compress.rs`).
 //! - `serve [--port N]`: `build`, then serve `dist/` on <http://127.0.0.1:8080> (or N).
 //! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo doc` with warnings
 //!   denied, `cargo test`, the wasm build and the browser end-to-end tests in `tests/`. This is the one command CI runs.
@@ -169,6 +170,44 @@ fn profile_arg(args: &[String]) -> &'static str {
     }
 }
 
+/// One of the two web builds of the app (`web/rotlab.js` imports one of them).
+struct WebBuild {
+    /// The backend the loader picks this build for (`?backend=`).
+    backend: &'static str,
+    /// The package built as a cdylib, and the features it is built with.
+    package: &'static str,
+    features: &'static [&'static str],
+    /// `pkg/NAME.js` and `pkg/NAME_bg.wasm` in `dist/`.
+    name: &'static str,
+}
+
+/// The lean build with wgpu's WebGPU backend only, and the WebGL2-capable one (rotlab_app's
+/// `webgl` feature, through `crates/rotlab_webgl` so that its wasm is an artifact of its own).
+const WEB_BUILDS: [WebBuild; 2] = [
+    WebBuild {
+        backend: "webgpu",
+        package: "rotlab_app",
+        features: &["--no-default-features"],
+        name: "rotlab",
+    },
+    WebBuild {
+        backend: "webgl2",
+        package: "rotlab_webgl",
+        features: &[],
+        name: "rotlab_webgl",
+    },
+];
+
+impl WebBuild {
+    /// The files of this build in `dist/`: its glue and its wasm (last).
+    fn files(&self) -> [String; 2] {
+        [
+            format!("pkg/{}.js", self.name),
+            format!("pkg/{}_bg.wasm", self.name),
+        ]
+    }
+}
+
 /// Builds the app for the web (release profile) and assembles `dist/`. Returns the path of `dist/`.
 fn build_dist() -> Result<PathBuf> {
     build_dist_with("release")
@@ -178,41 +217,52 @@ fn build_dist() -> Result<PathBuf> {
 fn build_dist_with(profile: &str) -> Result<PathBuf> {
     // The build id shown in the UI ("rotlab 0.1.0 (abc1234)") names the commit.
     let build_id = git_short_hash().unwrap_or_else(|| "dev build".to_owned());
-    // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so link).
-    run_with_env(
-        &cargo_program(),
-        &[
+    let root = root();
+    let target_dir =
+        std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
+    let mut wasms = Vec::new();
+    for build in &WEB_BUILDS {
+        // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so
+        // link). The dependencies both builds share with the same features are built once.
+        let mut args = vec![
             "rustc",
             "--profile",
             profile,
             "--target",
             WASM_TARGET,
             "-p",
-            "rotlab_app",
+            build.package,
             "--lib",
             "--crate-type",
             "cdylib",
-        ],
-        &[("ROTLAB_BUILD", &build_id)],
-    )?;
-    let root = root();
-    let target_dir =
-        std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
-    let wasm = target_dir
-        .join(WASM_TARGET)
-        .join(profile)
-        .join("rotlab_app.wasm");
+        ];
+        args.extend(build.features);
+        let started = std::time::Instant::now();
+        run_with_env(&cargo_program(), &args, &[("ROTLAB_BUILD", &build_id)])?;
+        eprintln!(
+            "xtask: the {} build took {:.0} s",
+            build.backend,
+            started.elapsed().as_secs_f64()
+        );
+        let wasm = target_dir
+            .join(WASM_TARGET)
+            .join(profile)
+            .join(format!("{}.wasm", build.package));
+        wasms.push((wasm, build.name));
+    }
     let dist = root.join("dist");
     if dist.exists() {
         std::fs::remove_dir_all(&dist).map_err(|e| format!("cannot clear dist/: {e}"))?;
     }
     let pkg = dist.join("pkg");
-    eprintln!(
-        "xtask: wasm-bindgen {} -> {}",
-        wasm.display(),
-        pkg.display()
-    );
-    bindgen(&wasm, "rotlab", &pkg)?;
+    for (wasm, name) in &wasms {
+        eprintln!(
+            "xtask: wasm-bindgen {} -> {}",
+            wasm.display(),
+            pkg.display()
+        );
+        bindgen(wasm, name, &pkg)?;
+    }
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
     // The fonts are compiled into the wasm (rotlab_app/src/fonts.rs); the page never fetches them.
@@ -241,24 +291,39 @@ fn git_short_hash() -> Option<String> {
     (out.status.success() && !hash.is_empty()).then_some(hash)
 }
 
-/// Fills in the service worker's build id (a hash of the wasm) and its list of files.
+/// Fills in the service worker's build id (a hash of both wasms), its list of files to cache on
+/// install (all but the builds) and each build's files (cached once a page has used that build).
 fn write_service_worker(dist: &Path) -> Result {
     let sw = dist.join("sw.js");
     let text =
         std::fs::read_to_string(&sw).map_err(|e| format!("cannot read {}: {e}", sw.display()))?;
-    let wasm = std::fs::read(dist.join("pkg/rotlab_bg.wasm"))
-        .map_err(|e| format!("cannot read the wasm: {e}"))?;
+    let mut hash = Vec::new();
+    for build in &WEB_BUILDS {
+        let wasm = &build.files()[1];
+        let bytes =
+            std::fs::read(dist.join(wasm)).map_err(|e| format!("cannot read {wasm}: {e}"))?;
+        hash.extend(fnv1a(&bytes).to_le_bytes());
+    }
+    let built: Vec<String> = WEB_BUILDS.iter().flat_map(WebBuild::files).collect();
     let mut files = Vec::new();
     list_files(dist, dist, &mut files)?;
     files.sort();
     let listed: Vec<String> = files
         .iter()
-        .filter(|f| f.as_str() != "sw.js")
+        .filter(|f| f.as_str() != "sw.js" && !built.contains(f))
         .map(|f| format!("'{f}'"))
         .collect();
+    let builds: Vec<String> = WEB_BUILDS
+        .iter()
+        .map(|b| {
+            let [glue, wasm] = b.files();
+            format!("{}: ['{glue}', '{wasm}']", b.backend)
+        })
+        .collect();
     let text = text
-        .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&wasm)))
-        .replace("/*__ROTLAB_FILES__*/", &listed.join(", "));
+        .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&hash)))
+        .replace("/*__ROTLAB_FILES__*/", &listed.join(", "))
+        .replace("/*__ROTLAB_BUILDS__*/", &builds.join(", "));
     std::fs::write(&sw, text).map_err(|e| format!("cannot write {}: {e}", sw.display()))
 }
 
@@ -359,6 +424,18 @@ fn test() -> Result {
         "hello",
         "--target",
         WASM_TARGET,
+        "--",
+        "-D",
+        "warnings",
+    ])?;
+    // The WebGPU-only build's configuration: the app without `webgl` (other dependency features).
+    cargo(&[
+        "clippy",
+        "-p",
+        "rotlab_app",
+        "--target",
+        WASM_TARGET,
+        "--no-default-features",
         "--",
         "-D",
         "warnings",

@@ -1,6 +1,9 @@
-// Shared setup for the browser tests: Debian's Chromium with software WebGL2/WebGPU, a page that
-// fails the test on any console error, and helpers to screenshot and read the canvas.
+// Shared setup for the browser tests: Debian's Chromium with software WebGL2/WebGPU (the default)
+// or Firefox ESR on WebGL2 (ROTLAB_BROWSER=firefox, through the adapter in firefox.mjs), a page
+// that fails the test on any console error, and helpers to screenshot and read the canvas.
 import { chromium } from 'playwright-core';
+import { launchFirefox } from './firefox.mjs';
+import { spawnSync } from 'node:child_process';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -9,8 +12,18 @@ import { fileURLToPath } from 'node:url';
 export const BASE_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
 /// The graphics backend the suite runs on: `cargo xtask test` runs it on webgl2 and again on webgpu.
 export const BACKEND = process.env.ROTLAB_BACKEND || 'webgl2';
+/// The browser: `chromium` (Debian's, through playwright-core) or `firefox` (Debian's firefox-esr,
+/// through puppeteer-core over WebDriver BiDi).
+export const BROWSER = process.env.ROTLAB_BROWSER || 'chromium';
+export const FIREFOX = BROWSER === 'firefox';
+
+/// A test's `skip` option: false in Chromium; in Firefox, why the test needs Chromium.
+export function chromiumOnly(reason) {
+  return FIREFOX && `Chromium only: ${reason}`;
+}
 const here = path.dirname(fileURLToPath(import.meta.url));
-export const SCREENSHOTS = path.resolve(here, '../../target/screenshots');
+/// Where screenshots go: $ROTLAB_SCREENSHOTS (`cargo xtask test` gives each pass its own), or target/screenshots.
+export const SCREENSHOTS = path.resolve(process.env.ROTLAB_SCREENSHOTS || path.join(here, '../../target/screenshots'));
 
 // Chromium keeps only the last `--disable-features`, so this one repeats the features Playwright
 // turns off (its own switch comes first) and adds the omnibox popup: headless Chromium 156 loads
@@ -42,12 +55,53 @@ const FLAGS = [
   '--use-webgpu-adapter=swiftshader',
 ];
 
+// Where a test file's time goes: browser launches and page loads (a new context and page up to
+// rotlab.ready), printed
+// once as the file's process exits.
+const spent = { launches: 0, launchMs: 0, opens: 0, openMs: 0 };
+process.on('exit', () => {
+  if (spent.launches + spent.opens === 0) return;
+  const s = (ms) => (ms / 1000).toFixed(1);
+  console.log(`harness: ${spent.launches} browser launch(es) in ${s(spent.launchMs)} s, `
+    + `${spent.opens} page load(s) in ${s(spent.openMs)} s (${BROWSER}, ${BACKEND})`);
+});
+
 export async function launch({ flags = FLAGS } = {}) {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: flags,
-  });
+  const started = Date.now();
+  let browser;
+  if (FIREFOX) {
+    if (flags !== FLAGS) throw new Error('Chromium flags given to Firefox');
+    browser = await launchFirefox();
+  } else {
+    browser = await chromium.launch({
+      executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+      headless: true,
+      args: flags,
+    });
+  }
+  spent.launches += 1;
+  spent.launchMs += Date.now() - started;
+  return boundedClose(browser);
+}
+
+/// A browser whose close() gives up after 30 s: then it kills the browsers this process started
+/// (by their process ids) and fails, so a hung close fails the file instead of hanging the suite.
+/// (Playwright's Chromium close has hung once here, with no page left open.)
+function boundedClose(browser) {
+  const close = browser.close.bind(browser);
+  browser.close = async () => {
+    let timer;
+    const hung = new Promise((resolve) => { timer = setTimeout(resolve, 30000, 'hung'); });
+    const outcome = await Promise.race([close().then(() => 'closed'), hung]);
+    clearTimeout(timer);
+    if (outcome === 'hung') {
+      const children = spawnSync('pgrep', ['-P', String(process.pid)], { encoding: 'utf8' }).stdout
+        .split('\n').filter(Boolean).map(Number);
+      for (const pid of children) { try { process.kill(pid, 'SIGKILL'); } catch { /* gone */ } }
+      throw new Error(`browser.close() did not finish in 30 s (${BROWSER}); killed ${children.join(', ')}`);
+    }
+  };
+  return browser;
 }
 
 /// A browser whose screens have `factor` device pixels per CSS pixel. A context's
@@ -58,8 +112,11 @@ export async function launchScaled(factor) {
   return launch({ flags: [...FLAGS, `--force-device-scale-factor=${factor}`] });
 }
 
-/// Flags for a browser with neither WebGPU nor WebGL (the fallback message test).
-export const NO_GPU_FLAGS = [...BASE_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'];
+/// A browser with neither WebGPU nor WebGL (the fallback message test).
+export async function launchWithoutGpu() {
+  if (FIREFOX) return launchFirefox({ gpu: false });
+  return launch({ flags: [...BASE_FLAGS, '--disable-3d-apis', '--disable-webgl', '--disable-webgpu', '--disable-gpu'] });
+}
 
 const openContexts = new Set();
 
@@ -72,6 +129,7 @@ export async function closeAll() {
 /// Opens the page with `?backend=…` and an optional fragment; collects console errors.
 /// Every test but the first-visit one opens the page as a returning visitor (no welcome card).
 export async function open(browser, { backend = BACKEND, fragment = '', viewport = { width: 1280, height: 720 }, firstVisit = false } = {}) {
+  const opening = Date.now();
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   openContexts.add(context);
   if (!firstVisit) await context.addInitScript(() => window.localStorage.setItem('rotlab.visited', '1'));
@@ -84,6 +142,8 @@ export async function open(browser, { backend = BACKEND, fragment = '', viewport
   await page.goto(url);
   await page.evaluate(() => window.rotlab.ready);
   const readyMs = Date.now() - started;
+  spent.opens += 1;
+  spent.openMs += Date.now() - opening;
   return { page, context, errors, readyMs };
 }
 

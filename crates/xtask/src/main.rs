@@ -18,6 +18,7 @@ mod serve;
 mod testdir;
 mod toolchain;
 
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -414,37 +415,44 @@ fn test() -> Result {
         "-D",
         "warnings",
     ])?;
-    cargo(&[
-        "clippy",
+    // The crates that run in the browser, checked and documented for wasm32.
+    let web = [
         "-p",
         "rotlab_app",
         "-p",
         "rotlab_core",
         "-p",
         "hello",
+        "-p",
+        "rotlab_webgl",
         "--target",
         WASM_TARGET,
-        "--",
-        "-D",
-        "warnings",
-    ])?;
-    // The WebGPU-only build's configuration: the app without `webgl` (other dependency features).
-    cargo(&[
-        "clippy",
+    ];
+    cargo(&[&["clippy"][..], &web, &["--", "-D", "warnings"]].concat())?;
+    // The WebGPU-only build's configuration: the app without `webgl` compiles against other
+    // features of eframe, egui-wgpu and wgpu (only those and the app are checked again).
+    let lean = [
         "-p",
         "rotlab_app",
+        "--no-default-features",
         "--target",
         WASM_TARGET,
-        "--no-default-features",
-        "--",
-        "-D",
-        "warnings",
-    ])?;
-    // Broken intra-doc links and malformed doc comments fail like lints do.
+    ];
+    cargo(&[&["clippy"][..], &lean, &["--", "-D", "warnings"]].concat())?;
+    // Broken intra-doc links and malformed doc comments fail like lints do. The web crates are
+    // documented for wasm32 and xtask for the host, right after their clippy passes: rustdoc then
+    // reuses the dependencies' metadata those passes built (a host doc of the whole workspace
+    // checked eframe and wgpu once more, 2 min 40 s cold) and also sees the web-only code.
+    let doc_env = [("RUSTDOCFLAGS", "-D warnings")];
     run_with_env(
         &cargo_program(),
-        &["doc", "--no-deps", "--workspace"],
-        &[("RUSTDOCFLAGS", "-D warnings")],
+        &[&["doc", "--no-deps"][..], &web].concat(),
+        &doc_env,
+    )?;
+    run_with_env(
+        &cargo_program(),
+        &["doc", "--no-deps", "-p", "xtask"],
+        &doc_env,
     )?;
     // xtask's own unit tests (the dev server, the compression, the toolchain check) without the
     // bindgen feature: no debug build of wasm-bindgen, about 10 s cold.
@@ -491,18 +499,21 @@ fn clippy_driver() -> Result<String> {
     }
 }
 
-/// Debian's Chromium drives the browser tests; Mesa's lavapipe renders the native snapshots.
-/// Installed with apt-get when running as root, otherwise the exact command is printed.
+/// Debian's Chromium and Firefox ESR (with Xvfb: Firefox has no WebGL without an X display) drive
+/// the browser tests; Mesa's lavapipe renders the native snapshots. Installed with apt-get when
+/// running as root, otherwise the exact command is printed.
 fn ensure_system_packages() -> Result {
     let lavapipe = std::fs::read_dir("/usr/share/vulkan/icd.d").is_ok_and(|d| {
         d.flatten()
             .any(|e| e.file_name().to_string_lossy().starts_with("lvp"))
     });
-    let chromium = Path::new("/usr/bin/chromium").exists();
-    if lavapipe && chromium {
+    let browsers = ["/usr/bin/chromium", "/usr/bin/firefox-esr", "/usr/bin/Xvfb"]
+        .iter()
+        .all(|p| Path::new(p).exists());
+    if lavapipe && browsers {
         return Ok(());
     }
-    let packages = ["chromium", "mesa-vulkan-drivers"];
+    let packages = ["chromium", "firefox-esr", "xvfb", "mesa-vulkan-drivers"];
     let root_user = Command::new("id")
         .arg("-u")
         .output()
@@ -548,32 +559,194 @@ fn check_core_layering() -> Result {
     }
 }
 
-/// Serves `dist/` on a free loopback port and runs the Node test suite in `tests/` against it.
+/// How long one browser pass may take before it is stopped as hung (a pass takes 5–8 min on two
+/// busy cores).
+const BROWSER_PASS_LIMIT: std::time::Duration = std::time::Duration::from_mins(25);
+
+/// The browser suite's passes: every test file on each browser and graphics backend.
+const BROWSER_PASSES: [(&str, &str); 3] = [
+    ("chromium", "webgl2"),
+    ("chromium", "webgpu"),
+    ("firefox", "webgl2"),
+];
+
+/// Serves `dist/` on a free loopback port and runs the Node test suite in `tests/` against it,
+/// once per [`BROWSER_PASSES`] entry. The passes run side by side (at most `ROTLAB_E2E_JOBS` at
+/// once, default all three), each against its own server. Each pass writes its output to
+/// `target/e2e/<browser>-<backend>.log` (printed whole if the pass fails) and its screenshots to
+/// `target/screenshots/<browser>-<backend>/`; its duration and counts are printed as it ends.
 fn browser_tests(dist: &Path) -> Result {
     let tests = root().join("tests");
-    if !tests.join("node_modules/playwright-core").exists() {
-        run(
+    let modules = ["playwright-core", "puppeteer-core", "pngjs"];
+    if !modules
+        .iter()
+        .all(|m| tests.join("node_modules").join(m).exists())
+    {
+        // The suite drives Debian's browsers: no browser download.
+        run_with_env(
             "npm",
             &["ci", "--prefix", "tests", "--no-audit", "--no-fund"],
+            &[("PUPPETEER_SKIP_DOWNLOAD", "1")],
         )?;
     }
+    let jobs = match std::env::var("ROTLAB_E2E_JOBS") {
+        Ok(n) => n
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .ok_or_else(|| format!("ROTLAB_E2E_JOBS: expected a number ≥ 1, got '{n}'"))?,
+        Err(_) => BROWSER_PASSES.len(),
+    };
+    let logs = root().join("target/e2e");
+    std::fs::create_dir_all(&logs).map_err(|e| format!("cannot create {}: {e}", logs.display()))?;
+    eprintln!(
+        "xtask: browser tests, {jobs} pass(es) at once, logs in {}",
+        logs.display()
+    );
+    let started = std::time::Instant::now();
+    let mut waiting: Vec<(&str, &str)> = BROWSER_PASSES.to_vec();
+    waiting.reverse();
+    let mut running = Vec::new();
+    let mut failed = Vec::new();
+    while !waiting.is_empty() || !running.is_empty() {
+        while running.len() < jobs {
+            let Some((browser, backend)) = waiting.pop() else {
+                break;
+            };
+            running.push(spawn_pass(browser, backend, dist, &logs)?);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        let mut still = Vec::new();
+        for (pass, log_path, since, mut child) in running {
+            match child
+                .try_wait()
+                .map_err(|e| format!("waiting for node: {e}"))?
+            {
+                None if since.elapsed() > BROWSER_PASS_LIMIT => {
+                    let group = format!("-{}", child.id());
+                    let _ = Command::new("kill").args(["-KILL", "--", &group]).status();
+                    let _ = child.wait();
+                    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+                    eprintln!(
+                        "xtask: browser tests on {pass} stopped after {} min FAILED\n----- {} -----\n{log}",
+                        BROWSER_PASS_LIMIT.as_secs() / 60,
+                        log_path.display()
+                    );
+                    failed.push(pass);
+                }
+                None => still.push((pass, log_path, since, child)),
+                Some(status) => {
+                    let log = std::fs::read_to_string(&log_path).unwrap_or_default();
+                    eprintln!(
+                        "xtask: browser tests on {pass}: {:.0} s, {}{}",
+                        since.elapsed().as_secs_f64(),
+                        suite_counts(&log),
+                        if status.success() { "" } else { " FAILED" }
+                    );
+                    if !status.success() {
+                        eprintln!("----- {} -----\n{log}", log_path.display());
+                        failed.push(pass);
+                    }
+                }
+            }
+        }
+        running = still;
+    }
+    eprintln!(
+        "xtask: browser tests: {:.0} s in all",
+        started.elapsed().as_secs_f64()
+    );
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("browser tests failed on {}", failed.join(", ")))
+    }
+}
+
+/// Starts one browser pass (`node --test` on every file) against a server of its own, writing
+/// its output to `logs/<browser>-<backend>.log`. Returns the pass's name, its log, when it
+/// started and the running node.
+fn spawn_pass(
+    browser: &str,
+    backend: &str,
+    dist: &Path,
+    logs: &Path,
+) -> Result<(String, PathBuf, std::time::Instant, std::process::Child)> {
+    let pass = format!("{browser}-{backend}");
+    let log_path = logs.join(format!("{pass}.log"));
+    let log = std::fs::File::create(&log_path)
+        .map_err(|e| format!("cannot create {}: {e}", log_path.display()))?;
+    let err = log.try_clone().map_err(|e| e.to_string())?;
+    // A server per pass: a browser's idle speculative connections then hold only its own
+    // pass's workers.
     let server = serve::spawn(dist, 0)?;
     let url = format!("http://127.0.0.1:{}/", server.port);
-    eprintln!("xtask: browser tests against {url}");
-    // The whole suite on each backend: WebGL2 (SwiftShader through ANGLE), then WebGPU.
-    for backend in ["webgl2", "webgpu"] {
-        eprintln!("xtask: browser tests on {backend}");
-        let status = Command::new("node")
-            .args(["--test", "--test-concurrency=1", "tests/e2e/"])
-            .env("ROTLAB_URL", &url)
-            .env("ROTLAB_BACKEND", backend)
-            .env("ROTLAB_DIST", dist)
-            .current_dir(root())
-            .status()
-            .map_err(|e| format!("cannot run node: {e}"))?;
-        if !status.success() {
-            return Err(format!("browser tests on {backend} failed ({status})"));
-        }
+    let child = Command::new("node")
+        .args([
+            "--test",
+            "--test-concurrency=1",
+            "--test-reporter=spec",
+            "tests/e2e/",
+        ])
+        .env("ROTLAB_URL", &url)
+        .env("ROTLAB_BROWSER", browser)
+        .env("ROTLAB_BACKEND", backend)
+        .env("ROTLAB_DIST", dist)
+        .env(
+            "ROTLAB_SCREENSHOTS",
+            root().join("target/screenshots").join(&pass),
+        )
+        .stdout(log)
+        .stderr(err)
+        .current_dir(root())
+        // Its own process group, so a pass over its time limit is stopped whole
+        // (node, each test file's node, their browsers).
+        .process_group(0)
+        .spawn()
+        .map_err(|e| format!("cannot run node: {e}"))?;
+    eprintln!("xtask: browser tests on {pass} against {url}");
+    Ok((pass, log_path, std::time::Instant::now(), child))
+}
+
+/// "59 tests: 55 passed, 3 skipped, 1 failed" from the summary of node's spec reporter
+/// (`ℹ tests 59`, `ℹ pass 55`, …).
+fn suite_counts(log: &str) -> String {
+    let count = |key: &str| {
+        log.lines()
+            .rev()
+            .find_map(|l| {
+                l.strip_prefix("ℹ ")?
+                    .strip_prefix(key)?
+                    .trim()
+                    .parse::<u32>()
+                    .ok()
+            })
+            .map_or_else(|| "?".to_owned(), |n| n.to_string())
+    };
+    format!(
+        "{} tests: {} passed, {} skipped, {} failed",
+        count("tests "),
+        count("pass "),
+        count("skipped "),
+        count("fail ")
+    )
+}
+
+#[cfg(test)]
+mod browser_pass_tests {
+    use super::suite_counts;
+
+    #[test]
+    fn suite_counts_reads_the_spec_reporters_summary() {
+        let log = "✔ a test (12ms)\nℹ tests 59\nℹ suites 0\nℹ pass 55\nℹ fail 1\nℹ cancelled 0\n\
+                   ℹ skipped 3\nℹ todo 0\nℹ duration_ms 388091.4\n";
+        assert_eq!(
+            suite_counts(log),
+            "59 tests: 55 passed, 3 skipped, 1 failed"
+        );
+        assert_eq!(
+            suite_counts("node: bad option"),
+            "? tests: ? passed, ? skipped, ? failed"
+        );
     }
-    Ok(())
 }

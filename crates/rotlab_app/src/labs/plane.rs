@@ -4,12 +4,15 @@
 //! notes §6): (a + ib)(c + id), r·e^{iθ} with r ≠ 1 scaling as well as turning, and the inverse
 //! e^{−iθ}.
 
-use egui::{Color32, Pos2, Stroke, Vec2};
+use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 use rotlab_core::notes::complex::Complex;
 use rotlab_core::{Axis, DVec2, DVec3, Rotation, Rotation2};
 
 use super::common::{self, COLORS, Player};
 use crate::palette;
+
+/// A text of the plane view: where (and how aligned there), what, in which font and colour.
+type PlaneText = (Pos2, egui::Align2, String, egui::FontId, Color32);
 
 /// The plane lab's state.
 #[derive(Debug)]
@@ -76,7 +79,7 @@ impl PlaneLab {
 
     /// The notes §6 off the unit circle: the product term by term, scaling, the inverse.
     fn beyond_the_circle(&mut self, ui: &mut egui::Ui) {
-        ui.strong("Beyond the unit circle: z = r·e^(iθ)");
+        common::math::strong(ui, "Beyond the unit circle: z = r·e^(iθ)");
         ui.add(egui::Slider::new(&mut self.r, 0.2..=1.8).text("r"));
         let z = self.z();
         let (a, b) = (z.re, z.im);
@@ -102,10 +105,11 @@ impl PlaneLab {
         });
         let e = Complex::from_polar(1.0, self.player.t.to_radians());
         let inv = e.inverse().unwrap_or(e);
-        ui.monospace(format!(
-            "e^(−iθ) = {:.5} + {:.5}i = (e^(iθ))⁻¹",
-            inv.re, inv.im
-        ));
+        common::math::label(
+            ui,
+            &format!("e^(−iθ) = {:.5} + {:.5}i = (e^(iθ))⁻¹", inv.re, inv.im),
+            true,
+        );
         let one = e * inv;
         common::number(ui, "|e^(iθ)·e^(−iθ) − 1|", (one.re - 1.0).hypot(one.im));
         if let Some(zi) = z.inverse() {
@@ -144,7 +148,7 @@ impl PlaneLab {
                 theta.angle().to_degrees()
             ),
         );
-        ui.strong("M_θ = [[cos θ, −sin θ], [sin θ, cos θ]]");
+        common::math::strong(ui, "M_θ = [[cos θ, −sin θ], [sin θ, cos θ]]");
         egui::Grid::new("m2").num_columns(2).show(ui, |ui| {
             for row in 0..2 {
                 for col in 0..2 {
@@ -153,21 +157,27 @@ impl PlaneLab {
                 ui.end_row();
             }
         });
-        ui.monospace(format!("e^(iθ) = cos θ + i sin θ = {a:.5} + {b:.5}i"));
+        common::math::label(
+            ui,
+            &format!("e^(iθ) = cos θ + i sin θ = {a:.5} + {b:.5}i"),
+            true,
+        );
         let image = theta.apply(self.v);
-        ui.monospace(format!(
-            "M_θ v = ({:.4}, {:.4}) = e^(iθ)·v",
-            image.x, image.y
-        ));
+        common::math::label(
+            ui,
+            &format!("M_θ v = ({:.4}, {:.4}) = e^(iθ)·v", image.x, image.y),
+            true,
+        );
         ui.separator();
 
         ui.strong("Composing multiplies, so the angles add");
         let both = self.phi() * theta;
         let other = theta * self.phi();
         let (c, d) = both.complex();
-        ui.colored_label(
+        common::math::colored(
+            ui,
             COLORS[2],
-            format!(
+            &format!(
                 "e^(iφ)·e^(iθ) = {c:.5} + {d:.5}i = e^(i·{:.3}°)",
                 both.angle().to_degrees()
             ),
@@ -183,12 +193,20 @@ impl PlaneLab {
         ui.strong("The link to quaternions");
         let q = Rotation::elementary(Axis::Z, self.player.t.to_radians());
         let polar = q.polar();
-        ui.label("Turning space about z by θ is the quaternion e^(kθ/2) = cos(θ/2) + k sin(θ/2):");
+        common::math::label(
+            ui,
+            "Turning space about z by θ is the quaternion e^(kθ/2) = cos(θ/2) + k sin(θ/2):",
+            false,
+        );
         ui.monospace(format!("q = {}", common::quat_text(&q, 5)));
-        ui.monospace(format!(
-            "its polar angle is α = {:.3}° = θ/2: q·v·q⁻¹ turns by 2α, where e^(iθ)·v turns by θ.",
-            polar.half_angle.to_degrees()
-        ));
+        common::math::label(
+            ui,
+            &format!(
+                "its polar angle is α = {:.3}° = θ/2: q·v·q⁻¹ turns by 2α, where e^(iθ)·v turns by θ.",
+                polar.half_angle.to_degrees()
+            ),
+            true,
+        );
         let v3 = q.apply(DVec3::new(self.v.x, self.v.y, 0.0));
         common::number(
             ui,
@@ -208,6 +226,8 @@ impl PlaneLab {
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "plane view"));
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, crate::palette::BACKGROUND);
+        // Every text is placed at the end, clear of the ones before it (the title first).
+        let texts: std::cell::RefCell<Vec<PlaneText>> = std::cell::RefCell::default();
         let center = rect.center();
         let unit = rect.width().min(rect.height()) * 0.36;
         let to_screen =
@@ -247,20 +267,20 @@ impl PlaneLab {
         );
         let font = egui::FontId::proportional(15.0);
         let grey = palette::PLANE_LABEL;
-        painter.text(
+        texts.borrow_mut().push((
             to_screen(DVec2::new(1.12, 0.03)),
             egui::Align2::LEFT_BOTTOM,
-            "Re (x)",
+            "Re (x)".to_string(),
             font.clone(),
             grey,
-        );
-        painter.text(
+        ));
+        texts.borrow_mut().push((
             to_screen(DVec2::new(0.03, 1.28)),
             egui::Align2::LEFT_TOP,
-            "Im (y)",
+            "Im (y)".to_string(),
             font.clone(),
             grey,
-        );
+        ));
         painter.circle_stroke(center, unit, Stroke::new(1.5, palette::PLANE_CIRCLE));
 
         let theta = self.theta();
@@ -293,13 +313,13 @@ impl PlaneLab {
         let vector = |p: DVec2, color: Color32, text: &str| {
             let (a, b) = (to_screen(DVec2::ZERO), to_screen(p));
             painter.arrow(a, b - a, Stroke::new(2.5, color));
-            painter.text(
+            texts.borrow_mut().push((
                 b + Vec2::new(6.0, -4.0),
                 egui::Align2::LEFT_BOTTOM,
-                text,
+                text.to_string(),
                 egui::FontId::proportional(15.0),
                 color,
-            );
+            ));
         };
         vector(self.v, COLORS[1].gamma_multiply(0.6), "v");
         vector(theta.apply(self.v), COLORS[1], "M_θ v");
@@ -308,24 +328,24 @@ impl PlaneLab {
             vector(z.apply(self.v), COLORS[3], "z·v = r e^(iθ) v");
             let p = to_screen(DVec2::new(z.re, z.im));
             painter.circle_stroke(p, 6.0, Stroke::new(2.0, COLORS[3]));
-            painter.text(
+            texts.borrow_mut().push((
                 p + Vec2::new(9.0, 10.0),
                 egui::Align2::LEFT_CENTER,
-                format!("z, |z| = {:.2}", z.norm()),
+                format!("z, |z| = {:.2}", z.norm()).to_string(),
                 font.clone(),
                 COLORS[3],
-            );
+            ));
         }
         let inverse = theta.inverse().complex();
         let p = to_screen(DVec2::new(inverse.0, inverse.1));
         painter.circle_stroke(p, 6.0, Stroke::new(2.0, COLORS[0]));
-        painter.text(
+        texts.borrow_mut().push((
             p + Vec2::new(9.0, 0.0),
             egui::Align2::LEFT_CENTER,
-            "e^(−iθ)",
+            "e^(−iθ)".to_string(),
             font.clone(),
             COLORS[0],
-        );
+        ));
 
         for (r, color, text) in [
             (theta, COLORS[0], "e^(iθ)"),
@@ -336,23 +356,48 @@ impl PlaneLab {
             let p = to_screen(DVec2::new(a, b));
             painter.circle_filled(p, 6.0, color);
             painter.circle_stroke(p, 6.0, Stroke::new(1.0, palette::LAB_MARK_OUTLINE));
-            painter.text(
+            texts.borrow_mut().push((
                 p + Vec2::new(9.0, 0.0),
                 egui::Align2::LEFT_CENTER,
-                text,
+                text.to_string(),
                 font.clone(),
                 color,
-            );
+            ));
         }
-        painter.text(
-            rect.left_top() + Vec2::new(10.0, 8.0),
-            egui::Align2::LEFT_TOP,
+        let title = painter.layout(
             format!(
                 "θ = {:.1}°, φ = {:.1}°: the unit circle is the group of plane rotations",
                 self.player.t, self.phi
             ),
             font,
             palette::LAB_TITLE,
+            rect.width() - 20.0,
         );
+        let title_rect = Rect::from_min_size(rect.left_top() + Vec2::new(10.0, 8.0), title.size());
+        painter.galley(title_rect.min, title, palette::LAB_TITLE);
+        let mut placed = vec![title_rect];
+        let texts = texts.into_inner();
+        let galleys: Vec<_> = texts
+            .into_iter()
+            .map(|(at, align, text, font, color)| {
+                let galley =
+                    painter.layout_job(common::math::job(&text, &font, color, f32::INFINITY));
+                let centre = align.anchor_size(at, galley.size()).center();
+                (centre, galley, color)
+            })
+            .collect();
+        let anchors: Vec<_> = galleys
+            .iter()
+            .map(|(c, g, _)| (*c, g.size() + Vec2::new(2.0, 4.0)))
+            .collect();
+        let centres =
+            crate::scene::label_placement::place_labels_among(&anchors, rect, &mut placed);
+        // One with no free spot (a phone's small plane) is left out: the controls show each.
+        for ((_, galley, color), (centre, free)) in galleys.into_iter().zip(centres) {
+            if !free {
+                continue;
+            }
+            painter.galley(centre - galley.size() / 2.0, galley, color);
+        }
     }
 }

@@ -17,6 +17,19 @@ pub struct Surroundings<'a> {
     pub msaa: u32,
     /// The first visit's welcome card is shown.
     pub welcome: bool,
+    /// The series lab's recording, if one is loaded.
+    pub series: Option<SeriesSummary>,
+}
+
+/// `rotlab.state().series`: the loaded recording's rows, its duration and the scrubber.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SeriesSummary {
+    /// Rows read.
+    pub rows: usize,
+    /// Seconds from the first row to the last.
+    pub duration_s: f64,
+    /// The scrubber: seconds from the first row.
+    pub t: f64,
 }
 
 /// `rotlab.state()`, field for field as the README documents it (numbers with every digit;
@@ -42,6 +55,8 @@ struct ApiState<'a> {
     frame: &'static str,
     reading: &'static str,
     quat_convention: &'static str,
+    notation: &'static str,
+    series: Option<SeriesSummary>,
 }
 
 /// The parts of the page shown (`&panel=`, `&axisangle=`, `&ghost=`).
@@ -117,6 +132,8 @@ pub fn state_json(state: &AppState, snapshot: &Snapshot, around: Surroundings<'_
         frame: state.worlds().frame.key(),
         reading: state.worlds().reading.key(),
         quat_convention: state.worlds().quat.key(),
+        notation: state.notation().name(),
+        series: around.series,
     };
     // Plain structs of numbers, strings and booleans: serialising them cannot fail.
     serde_json::to_string(&api).unwrap_or_default()
@@ -176,6 +193,7 @@ mod tests {
                 camera: [30.0, 20.0, 6.5],
                 msaa: 4,
                 welcome: false,
+                series: None,
             },
         );
         serde_json::from_str(&text).expect("valid JSON")
@@ -219,14 +237,18 @@ mod tests {
             "frame",
             "reading",
             "quat_convention",
+            "notation",
+            "series",
         ];
         want.sort_unstable();
         let mut keys = keys;
         keys.sort_unstable();
         assert_eq!(keys, want);
         assert_eq!(v["euler"]["seq"], "xyz");
+        assert_eq!(v["notation"], "rotlab");
         assert_eq!(v["euler"]["degrees"][0], 30.0);
         assert_eq!(v["lab"], "2d");
+        assert_eq!(v["series"], serde_json::Value::Null, "no recording loaded");
         assert_eq!(v["embed"], serde_json::Value::Null);
         assert_eq!(v["gimbal_lock"]["locked"], false);
         assert_eq!(v["camera"]["distance"], 6.5);
@@ -241,6 +263,7 @@ mod tests {
                 camera: [0.0; 3],
                 msaa: 1,
                 welcome: false,
+                series: None,
             },
         );
         assert!(text.contains(&format!("\"quaternion\":[{w:?},")), "{text}");

@@ -11,6 +11,7 @@
 mod axis_angle;
 mod copy;
 mod euler;
+pub mod glossary;
 mod matrix;
 mod paste;
 mod quaternion;
@@ -47,8 +48,8 @@ pub struct PanelState {
     /// The notation of the last frame; a change of notation sets the unit (the notes: radians).
     notation: Notation,
     paste: paste::PasteState,
-    /// The world view writes quaternions scalar last (x, y, z, w).
-    world_scalar_last: bool,
+    /// Quaternions shown scalar last (x, y, z, w) in the quaternion and world views.
+    scalar_last: bool,
     /// The "copy as" target copied last, and when (seconds of egui time): "Copied" beside it.
     copied: Option<(&'static str, f64)>,
     /// One notice per view, shown while the rotation is still the one it is about.
@@ -177,9 +178,11 @@ pub fn panel(
         return;
     }
 
-    ui.label(
+    glossary::text(
+        ui,
         "One rotation, every way. Active, right-handed, acting on column vectors: v' = R v. \
          Edit any view; the others follow.",
+        glossary::plain,
     );
     for section in Section::ALL
         .into_iter()
@@ -483,7 +486,7 @@ fn angle_text(degrees: f64, radians: bool, decimals: usize) -> String {
 
 /// The line under a view's heading that says how to read it.
 fn caption(ui: &mut egui::Ui, text: &str) {
-    ui.label(RichText::new(text).weak());
+    glossary::text(ui, text, glossary::weak);
 }
 
 #[cfg(test)]

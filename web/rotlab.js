@@ -15,7 +15,7 @@
 // ADAPTER_TIMEOUT_MS) and imports one build; `?backend=webgl2` or `?backend=webgpu` picks one.
 const BUILDS = {
   webgpu: { glue: './pkg/rotlab.js', wasm: './pkg/rotlab_bg.wasm' },
-  webgl2: { glue: './pkg/rotlab_webgl.js', wasm: './pkg/rotlab_webgl_bg.wasm' },
+  webgl2: { glue: './pkg/webgl/rotlab_webgl.js', wasm: './pkg/webgl/rotlab_webgl_bg.wasm' },
 };
 const ADAPTER_TIMEOUT_MS = 1500;
 

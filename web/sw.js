@@ -10,7 +10,7 @@ const BUILD = '__ROTLAB_BUILD__';
 const CACHE = `rotlab-${BUILD}`;
 // Every file of dist/ but the two builds' glue and wasm, listed by `cargo xtask dist`.
 const FILES = ['./', /*__ROTLAB_FILES__*/];
-// The glue and wasm of each build (`web/rotlab.js` imports one): cached once a page has used it,
+// The files of each build (its snippets, glue and wasm last; `web/rotlab.js` imports one): cached once a page has used it,
 // never before, so a browser with WebGPU never downloads the WebGL2 build.
 const BUILDS = { /*__ROTLAB_BUILDS__*/ };
 

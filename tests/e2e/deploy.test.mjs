@@ -12,23 +12,16 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
-import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { launch } from './harness.mjs';
+import { launch, serveDir, DIST, BACKEND, BUILD_FILES } from './harness.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(here, '../../dist'));
-// The files a page is made of (on ?backend=webgl2: the WebGL2 build's glue and wasm); each
-// differs between the two builds A and B.
-const MARKED = ['index.html', 'rotlab.js', 'pkg/rotlab_webgl.js', 'pkg/rotlab_webgl_bg.wasm'];
-// The WebGPU build's files, which that page never uses: no cache may hold them.
-const UNUSED = ['pkg/rotlab.js', 'pkg/rotlab_bg.wasm'];
-const TYPES = {
-  html: 'text/html', js: 'text/javascript', wasm: 'application/wasm', css: 'text/css',
-  svg: 'image/svg+xml', webmanifest: 'application/manifest+json', obj: 'text/plain',
-};
+// The files a page on ?backend=BACKEND is made of (its build's glue and wasm last); each
+// differs between A and B.
+const { glue, wasm } = BUILD_FILES[BACKEND];
+const MARKED = ['index.html', 'rotlab.js', glue, wasm];
+// The other build's files, which that page never uses: no cache may hold them.
+const UNUSED = Object.values(BUILD_FILES[BACKEND === 'webgpu' ? 'webgl2' : 'webgpu']);
 
 /// A wasm custom section (id 0) named `name` holding `text`: valid anywhere after the header.
 function customSection(name, text) {
@@ -44,8 +37,8 @@ function makeBuild(tag) {
   const edit = (rel, change) => fs.writeFileSync(path.join(dir, rel), change(fs.readFileSync(path.join(dir, rel))));
   edit('index.html', (b) => Buffer.from(String(b).replace('</head>', `  <meta name="rotlab-e2e-build" content="${tag}">\n</head>`)));
   edit('rotlab.js', (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
-  edit('pkg/rotlab_webgl.js', (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
-  edit('pkg/rotlab_webgl_bg.wasm', (b) => Buffer.concat([b, customSection('rotlab-e2e-build', tag)]));
+  edit(glue, (b) => Buffer.concat([b, Buffer.from(`\n// e2e build ${tag}\n`)]));
+  edit(wasm, (b) => Buffer.concat([b, customSection('rotlab-e2e-build', tag)]));
   let sw = String(fs.readFileSync(path.join(dir, 'sw.js')));
   const build = /const BUILD = '([^']*)'/.exec(sw)?.[1];
   assert.ok(build && build !== '__ROTLAB_BUILD__', 'dist/sw.js has its build id filled in');
@@ -59,29 +52,16 @@ let browser;
 let builds;
 let server;
 let serving;
-const sockets = new Set();
 
 before(async () => {
   builds = { A: makeBuild('A'), B: makeBuild('B') };
-  server = http.createServer((req, res) => {
-    const root = serving.dir;
-    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
-    const file = path.join(root, rel);
-    if (!file.startsWith(root) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, {
-      'content-type': TYPES[path.extname(file).slice(1)] || 'application/octet-stream',
-      'cache-control': 'max-age=3600',
-    });
-    res.end(fs.readFileSync(file));
-  });
-  server.on('connection', (s) => { sockets.add(s); s.on('close', () => sockets.delete(s)); });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  server = await serveDir(() => serving.dir, { headers: { 'cache-control': 'max-age=3600' } });
   browser = await launch();
 });
 
 after(async () => {
   await browser?.close();
-  await new Promise((r) => { server?.close(r); for (const s of sockets) s.destroy(); });
+  await server?.close();
   for (const b of Object.values(builds ?? {})) fs.rmSync(b.dir, { recursive: true, force: true });
 });
 
@@ -117,7 +97,7 @@ const runningBuild = (page) => page.evaluate(() => document.querySelector('meta[
 
 test('a new build served over an old one replaces the service worker cache without mixing versions, also in the open page', async () => {
   const { A, B } = builds;
-  const url = `http://127.0.0.1:${server.address().port}/?backend=webgl2#euler=xyz,10,20,30`;
+  const url = `${server.url}?backend=${BACKEND}#euler=xyz,10,20,30`;
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const errors = [];
   const page = await context.newPage();
@@ -131,7 +111,7 @@ test('a new build served over an old one replaces the service worker cache witho
   await page.evaluate(() => navigator.serviceWorker.ready);
   await page.waitForFunction(() => !!navigator.serviceWorker.controller);
   // The loader asks the worker to cache the build it runs once it is ready.
-  await page.waitForFunction(async ({ name, wasm }) => !!(await (await caches.open(name)).match(wasm)), { name: A.cache, wasm: MARKED[3] }, { polling: 100, timeout: 10000 });
+  await page.waitForFunction(async ({ name, wasm }) => !!(await (await caches.open(name)).match(wasm)), { name: A.cache, wasm }, { polling: 100, timeout: 10000 });
   assert.deepEqual(await rotlabCaches(page), [A.cache]);
   assert.deepEqual(await cacheHashes(page, A.cache), A.sha);
   assert.equal(await runningBuild(page), 'A');
@@ -151,7 +131,7 @@ test('a new build served over an old one replaces the service worker cache witho
   });
   // B's cache holds B's files only, although the HTTP cache still held A's (max-age=3600).
   assert.deepEqual(await cacheHashes(page, B.cache), B.sha, "B's cache has B's files");
-  assert.deepEqual(await cacheHashes(page, B.cache, UNUSED), { [UNUSED[0]]: null, [UNUSED[1]]: null }, 'nor the unused WebGPU build');
+  assert.deepEqual(await cacheHashes(page, B.cache, UNUSED), { [UNUSED[0]]: null, [UNUSED[1]]: null }, 'nor the build the page does not use');
   // The open page keeps build A until it is reloaded: whatever it loads now is A's, from A's
   // cache, kept while the page is open.
   assert.deepEqual((await rotlabCaches(page)).sort(), [A.cache, B.cache].sort(), "A's cache is kept for the open page");

@@ -6,6 +6,7 @@ import { launchFirefox } from './firefox.mjs';
 import { spawnSync } from 'node:child_process';
 import { PNG } from 'pngjs';
 import fs from 'node:fs';
+import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -208,3 +209,40 @@ export function distinctColours(png, rect) {
 export async function webGpuAvailable(page) {
   return page.evaluate(async () => !!(navigator.gpu && await navigator.gpu.requestAdapter()));
 }
+
+const TYPES = {
+  html: 'text/html', js: 'text/javascript', wasm: 'application/wasm', css: 'text/css',
+  svg: 'image/svg+xml', webmanifest: 'application/manifest+json', obj: 'text/plain',
+};
+
+/// A private static server on a free loopback port, for tests that stop the server, change what
+/// it serves or read what was asked of it: `dir()` is the directory served now (identity
+/// encoding; `headers` go on every response). Returns `{ url, requests, close }`, `requests`
+/// being the path of every request, the page's and its service worker's, in order.
+export async function serveDir(dir, { headers = {} } = {}) {
+  const requests = [];
+  const sockets = new Set();
+  const server = http.createServer((req, res) => {
+    const root = dir();
+    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+    requests.push(rel);
+    const file = path.join(root, rel);
+    if (!file.startsWith(root) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'content-type': TYPES[path.extname(file).slice(1)] || 'application/octet-stream', ...headers });
+    res.end(fs.readFileSync(file));
+  });
+  server.on('connection', (s) => { sockets.add(s); s.on('close', () => sockets.delete(s)); });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const close = () => new Promise((r) => { server.close(r); for (const s of sockets) s.destroy(); });
+  return { url: `http://127.0.0.1:${server.address().port}/`, requests, close };
+}
+
+/// Each web build's glue and wasm in dist/ (README "Two builds"; the loader's BUILDS), by the
+/// backend the loader picks it for.
+export const BUILD_FILES = {
+  webgpu: { glue: 'pkg/rotlab.js', wasm: 'pkg/rotlab_bg.wasm' },
+  webgl2: { glue: 'pkg/webgl/rotlab_webgl.js', wasm: 'pkg/webgl/rotlab_webgl_bg.wasm' },
+};
+
+/// The built dist/ the suite runs against (ROTLAB_DIST, default ../../dist).
+export const DIST = path.resolve(process.env.ROTLAB_DIST || path.join(here, '../../dist'));

@@ -15,6 +15,7 @@ test(`the page renders the scene on ${BACKEND} and reports its state`, async () 
   console.log(`ready after ${readyMs} ms (${BACKEND})`);
   const state = await page.evaluate(() => window.rotlab.state());
   assert.equal(state.backend, BACKEND);
+  assert.equal(state.build, BACKEND, 'each backend runs its own build (README "Two builds")');
   assert.deepEqual(state.quaternion, [1, 0, 0, 0]);
   assert.equal(state.euler.seq, 'xyz');
   assert.ok([1, 4].includes(state.msaa), `msaa ${state.msaa}`);

@@ -1,10 +1,8 @@
 // Lecture hall and web features: lecture mode, postMessage embedding, offline, touch, export.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import http from 'node:http';
 import fs from 'node:fs';
-import path from 'node:path';
-import { launch, launchScaled, open, openTouch, closeAll, settle, screenshot, distinctColours, chromiumOnly, BASE_URL } from './harness.mjs';
+import { launch, launchScaled, open, openTouch, closeAll, settle, screenshot, distinctColours, chromiumOnly, serveDir, BASE_URL, BACKEND, BUILD_FILES, DIST } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -164,36 +162,25 @@ test('touch at 390×844: one finger orbits, two fingers pinch-zoom', { skip: chr
   await phone.close();
 });
 
-test('offline: after one visit the service worker serves the page with the server stopped', async () => {
-  // A private server on another port, so stopping it does not disturb the other tests.
-  const dist = path.resolve(process.env.ROTLAB_DIST || path.join(path.dirname(new URL(import.meta.url).pathname), '../../dist'));
-  const types = { html: 'text/html', js: 'text/javascript', wasm: 'application/wasm', css: 'text/css', svg: 'image/svg+xml', webmanifest: 'application/json' };
-  const sockets = new Set();
-  const server = http.createServer((req, res) => {
-    const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
-    const file = path.join(dist, rel);
-    if (!file.startsWith(dist) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'content-type': types[path.extname(file).slice(1)] || 'application/octet-stream' });
-    res.end(fs.readFileSync(file));
-  });
-  server.on('connection', (s) => { sockets.add(s); s.on('close', () => sockets.delete(s)); });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const url = `http://127.0.0.1:${server.address().port}/`;
+test(`offline: after one visit the service worker serves the page (the ${BACKEND} build) with the server stopped`, async () => {
+  // A private server, so stopping it does not disturb the other tests.
+  const server = await serveDir(() => DIST);
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();
-  await page.goto(`${url}?backend=webgl2#euler=xyz,10,20,30`);
+  await page.goto(`${server.url}?backend=${BACKEND}#euler=xyz,10,20,30`);
   await page.evaluate(() => window.rotlab.ready);
   await page.evaluate(() => navigator.serviceWorker.ready);
   await page.waitForFunction(async () => (await caches.keys()).some((k) => k.startsWith('rotlab-')));
-  await page.waitForFunction(async () => {
+  await page.waitForFunction(async (file) => {
     const cache = await caches.open((await caches.keys()).find((k) => k.startsWith('rotlab-')));
-    return !!(await cache.match('pkg/rotlab_webgl_bg.wasm'));
-  });
-  await new Promise((r) => { server.close(r); for (const s of sockets) s.destroy(); });
+    return !!(await cache.match(file));
+  }, BUILD_FILES[BACKEND].wasm);
+  await server.close();
   await page.reload();
   await page.evaluate(() => window.rotlab.ready);
   const state = await page.evaluate(() => window.rotlab.state());
   assert.ok(Math.abs(state.euler.degrees[2] - 30) < 1e-9, 'the fragment survived the offline reload');
+  assert.equal(state.build, BACKEND, 'offline, the page runs the build it used online');
   await settle(page);
   await screenshot(page, 'offline-reload');
   await context.close();
@@ -233,14 +220,14 @@ test('a panic shows a visible message with a reload link over the last frame', a
   // The release app offers no way to panic on purpose, so the test stands in for eframe's panic
   // handler: the served wasm-bindgen glue reports a panic message once `window.__test_panic` is set.
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-  await context.route('**/pkg/rotlab*.js', async (route) => { // either build's glue
+  await context.route(`**/${BUILD_FILES[BACKEND].glue}`, async (route) => {
     const response = await route.fetch();
     const body = `${await response.text()}
 WebHandle.prototype.panic_message = function () { return window.__test_panic; };`;
     await route.fulfill({ response, body });
   });
   const page = await context.newPage();
-  await page.goto(`${BASE_URL}?backend=${process.env.ROTLAB_BACKEND || 'webgl2'}#euler=xyz,30,20,10`);
+  await page.goto(`${BASE_URL}?backend=${BACKEND}#euler=xyz,30,20,10`);
   await page.evaluate(() => window.rotlab.ready);
   await page.evaluate(() => { window.__test_panic = 'index out of bounds: <b>not html</b>'; });
   await page.waitForFunction(() => document.getElementById('rotlab_status').className === 'error', null, { timeout: 5000 });

@@ -288,6 +288,7 @@ impl RotlabApp {
             &self.state.snapshot(),
             api::Surroundings {
                 backend: &self.backend,
+                build: platform::BUILD,
                 camera,
                 msaa: self.msaa_samples,
                 welcome: self.welcome,

@@ -111,7 +111,7 @@ pub(crate) fn run(args: &[String]) -> Result {
 
     eprintln!("xtask: bench: compressing");
     let rotlab_wasm = sizes(&dist.join("pkg/rotlab_bg.wasm"), true)?;
-    let webgl_wasm = sizes(&dist.join("pkg/rotlab_webgl_bg.wasm"), true)?;
+    let webgl_wasm = sizes(&dist.join("pkg/webgl/rotlab_webgl_bg.wasm"), true)?;
     let hello_wasm = sizes(&hello.join("pkg/hello_bg.wasm"), true)?;
     let transfer = transfer(&dist)?;
     let browser = browser(&dist, &hello)?;
@@ -168,14 +168,6 @@ pub(crate) fn run(args: &[String]) -> Result {
 fn table(m: &Measured) -> Table {
     let mut table = Table::default();
     let mib = |b: u64| format!("{:.2} MiB", b as f64 / 1_048_576.0);
-    let range = |key: &str| {
-        format!(
-            "{} ({}–{})",
-            m.browser(&format!("{key}_ms")),
-            m.browser(&format!("{key}_min_ms")),
-            m.browser(&format!("{key}_max_ms"))
-        )
-    };
     let (files, raw, gz, served) = m.dist;
     let sizes = |s: &Sizes| format!("{} / {} / {}", mib(s.raw), mib(s.gzip), mib(s.brotli));
     table.row(
@@ -191,7 +183,9 @@ fn table(m: &Measured) -> Table {
         "gzip ≤ 2.00 MiB, brotli ≤ 1.50",
     );
     table.row(
-        &format!("dist/ transfer: {files} files, sum of per-file gzip -9 (raw)"),
+        &format!(
+            "dist/ (both builds; a page loads one): {files} files, sum of per-file gzip -9 (raw)"
+        ),
         &format!("{} ({})", mib(gz), mib(raw)),
         "",
         "",
@@ -202,6 +196,51 @@ fn table(m: &Measured) -> Table {
         "",
         "",
     );
+    ready_rows(&mut table, m);
+    frame_rows(&mut table, m);
+    table.row(
+        &format!(
+            "frames drawn in 5 s idle (after {} ms for the last animation to end)",
+            m.browser("settle_ms")
+        ),
+        &m.browser("idle_frames"),
+        "",
+        "0",
+    );
+    table.row(
+        "µs to find the handle under the pointer, per pointer move (native release, 1280×720)",
+        &m.pick_us
+            .map_or_else(|| "?".to_owned(), |us| format!("{us:.1}")),
+        "",
+        "≪ 1000",
+    );
+    let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
+    for (label, ours, glam, nalgebra) in CORE_ROWS {
+        let baseline = [("glam", glam), ("nalgebra", nalgebra)]
+            .iter()
+            .filter_map(|(lib, name)| name.and_then(&per_op).map(|ns| format!("{lib} {ns:.1}")))
+            .collect::<Vec<_>>()
+            .join(", ");
+        table.row(
+            &format!("core ns/op: {label}"),
+            &per_op(ours).map_or_else(|| "?".to_owned(), |ns| format!("{ns:.1}")),
+            &baseline,
+            "",
+        );
+    }
+    table
+}
+
+/// The rows of the cold loads: each build's time to `rotlab.ready` and its steps on the way.
+fn ready_rows(table: &mut Table, m: &Measured) {
+    let range = |key: &str| {
+        format!(
+            "{} ({}–{})",
+            m.browser(&format!("{key}_ms")),
+            m.browser(&format!("{key}_min_ms")),
+            m.browser(&format!("{key}_max_ms"))
+        )
+    };
     table.row(
         &format!(
             "ready ms: navigation → rotlab.ready, median of {LOADS} cold loads (min–max); \
@@ -238,38 +277,6 @@ fn table(m: &Measured) -> Table {
             "",
         );
     }
-    frame_rows(&mut table, m);
-    table.row(
-        &format!(
-            "frames drawn in 5 s idle (after {} ms for the last animation to end)",
-            m.browser("settle_ms")
-        ),
-        &m.browser("idle_frames"),
-        "",
-        "0",
-    );
-    table.row(
-        "µs to find the handle under the pointer, per pointer move (native release, 1280×720)",
-        &m.pick_us
-            .map_or_else(|| "?".to_owned(), |us| format!("{us:.1}")),
-        "",
-        "≪ 1000",
-    );
-    let per_op = |name: &str| m.core.get(name).map(|ns| ns / batch(name));
-    for (label, ours, glam, nalgebra) in CORE_ROWS {
-        let baseline = [("glam", glam), ("nalgebra", nalgebra)]
-            .iter()
-            .filter_map(|(lib, name)| name.and_then(&per_op).map(|ns| format!("{lib} {ns:.1}")))
-            .collect::<Vec<_>>()
-            .join(", ");
-        table.row(
-            &format!("core ns/op: {label}"),
-            &per_op(ours).map_or_else(|| "?".to_owned(), |ns| format!("{ns:.1}")),
-            &baseline,
-            "",
-        );
-    }
-    table
 }
 
 /// The rows of per-frame CPU time: orbiting the view, the same under a trace, turning the body.

@@ -17,10 +17,13 @@ mod serve;
 #[cfg(test)]
 mod testdir;
 mod toolchain;
+mod web_builds;
 
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use web_builds::WEB_BUILDS;
 
 type Result<T = ()> = std::result::Result<T, String>;
 
@@ -171,44 +174,6 @@ fn profile_arg(args: &[String]) -> &'static str {
     }
 }
 
-/// One of the two web builds of the app (`web/rotlab.js` imports one of them).
-struct WebBuild {
-    /// The backend the loader picks this build for (`?backend=`).
-    backend: &'static str,
-    /// The package built as a cdylib, and the features it is built with.
-    package: &'static str,
-    features: &'static [&'static str],
-    /// `pkg/NAME.js` and `pkg/NAME_bg.wasm` in `dist/`.
-    name: &'static str,
-}
-
-/// The lean build with wgpu's WebGPU backend only, and the WebGL2-capable one (rotlab_app's
-/// `webgl` feature, through `crates/rotlab_webgl` so that its wasm is an artifact of its own).
-const WEB_BUILDS: [WebBuild; 2] = [
-    WebBuild {
-        backend: "webgpu",
-        package: "rotlab_app",
-        features: &["--no-default-features"],
-        name: "rotlab",
-    },
-    WebBuild {
-        backend: "webgl2",
-        package: "rotlab_webgl",
-        features: &[],
-        name: "rotlab_webgl",
-    },
-];
-
-impl WebBuild {
-    /// The files of this build in `dist/`: its glue and its wasm (last).
-    fn files(&self) -> [String; 2] {
-        [
-            format!("pkg/{}.js", self.name),
-            format!("pkg/{}_bg.wasm", self.name),
-        ]
-    }
-}
-
 /// Builds the app for the web (release profile) and assembles `dist/`. Returns the path of `dist/`.
 fn build_dist() -> Result<PathBuf> {
     build_dist_with("release")
@@ -249,20 +214,20 @@ fn build_dist_with(profile: &str) -> Result<PathBuf> {
             .join(WASM_TARGET)
             .join(profile)
             .join(format!("{}.wasm", build.package));
-        wasms.push((wasm, build.name));
+        wasms.push((wasm, build));
     }
     let dist = root.join("dist");
     if dist.exists() {
         std::fs::remove_dir_all(&dist).map_err(|e| format!("cannot clear dist/: {e}"))?;
     }
-    let pkg = dist.join("pkg");
-    for (wasm, name) in &wasms {
+    for (wasm, build) in &wasms {
+        let out = dist.join(build.dir);
         eprintln!(
             "xtask: wasm-bindgen {} -> {}",
             wasm.display(),
-            pkg.display()
+            out.display()
         );
-        bindgen(wasm, name, &pkg)?;
+        bindgen(wasm, build.name, &out)?;
     }
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
@@ -292,34 +257,36 @@ fn git_short_hash() -> Option<String> {
     (out.status.success() && !hash.is_empty()).then_some(hash)
 }
 
-/// Fills in the service worker's build id (a hash of both wasms), its list of files to cache on
-/// install (all but the builds) and each build's files (cached once a page has used that build).
+/// Fills in the service worker's build id (a hash of every other file of `dist/`, so that any
+/// change makes a new cache), its list of files to cache on install (all but the builds) and each
+/// build's files (cached once a page has used that build).
 fn write_service_worker(dist: &Path) -> Result {
     let sw = dist.join("sw.js");
     let text =
         std::fs::read_to_string(&sw).map_err(|e| format!("cannot read {}: {e}", sw.display()))?;
-    let mut hash = Vec::new();
-    for build in &WEB_BUILDS {
-        let wasm = &build.files()[1];
-        let bytes =
-            std::fs::read(dist.join(wasm)).map_err(|e| format!("cannot read {wasm}: {e}"))?;
-        hash.extend(fnv1a(&bytes).to_le_bytes());
-    }
-    let built: Vec<String> = WEB_BUILDS.iter().flat_map(WebBuild::files).collect();
     let mut files = Vec::new();
     list_files(dist, dist, &mut files)?;
+    files.retain(|f| f.as_str() != "sw.js");
     files.sort();
+    let mut hash = Vec::new();
+    for file in &files {
+        let bytes =
+            std::fs::read(dist.join(file)).map_err(|e| format!("cannot read {file}: {e}"))?;
+        hash.extend(file.as_bytes());
+        hash.extend(fnv1a(&bytes).to_le_bytes());
+    }
+    let mut built = Vec::new();
+    let mut builds = Vec::new();
+    for build in &WEB_BUILDS {
+        let files = build.files(dist)?;
+        let quoted: Vec<String> = files.iter().map(|f| format!("'{f}'")).collect();
+        builds.push(format!("{}: [{}]", build.backend, quoted.join(", ")));
+        built.extend(files);
+    }
     let listed: Vec<String> = files
         .iter()
-        .filter(|f| f.as_str() != "sw.js" && !built.contains(f))
+        .filter(|f| !built.contains(f))
         .map(|f| format!("'{f}'"))
-        .collect();
-    let builds: Vec<String> = WEB_BUILDS
-        .iter()
-        .map(|b| {
-            let [glue, wasm] = b.files();
-            format!("{}: ['{glue}', '{wasm}']", b.backend)
-        })
         .collect();
     let text = text
         .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&hash)))
@@ -405,6 +372,7 @@ fn test() -> Result {
     ensure_system_packages()?;
     cargo(&["fmt", "--all", "--check"])?;
     check_core_layering()?;
+    web_builds::check_dependencies()?;
     // xtask natively (a check build of its own dependencies only); the web crates for wasm32.
     cargo(&[
         "clippy",

@@ -14,6 +14,10 @@ use web as imp;
 
 pub use imp::AddressBar;
 
+/// Which build this is, as `rotlab.state().build` says: "webgpu" (the web build with wgpu's WebGPU
+/// backend only), "webgl2" (the web build that can also draw with WebGL2) or "native".
+pub const BUILD: &str = imp::BUILD;
+
 /// Saves `rgba` (`width` × `height`, row-major) as the PNG file `name`: in the working directory
 /// (native) or as a browser download (web).
 pub fn save_png(width: u32, height: u32, rgba: &[u8], name: &str) {

@@ -1,5 +1,8 @@
 //! The native window (eframe on winit).
 
+/// See [`super::BUILD`].
+pub const BUILD: &str = "native";
+
 /// A native window starts without the welcome card (it is for a link opened in a browser).
 pub fn first_visit() -> bool {
     false

@@ -2,6 +2,13 @@
 
 use wasm_bindgen::prelude::*;
 
+/// See [`super::BUILD`]: the `webgl` feature adds wgpu's WebGL2 backend to the web build.
+pub const BUILD: &str = if cfg!(feature = "webgl") {
+    "webgl2"
+} else {
+    "webgpu"
+};
+
 /// A PNG download of RGBA pixels, the change notification behind `rotlab.on("change", …)` and the
 /// postMessage events, and fullscreen.
 #[wasm_bindgen(inline_js = r#"

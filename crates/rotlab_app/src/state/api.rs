@@ -11,6 +11,8 @@ use super::{AppState, Part, Snapshot};
 pub struct Surroundings<'a> {
     /// "webgpu", "webgl2", "vulkan", … or "none".
     pub backend: &'a str,
+    /// The build: "webgpu" (WebGPU only), "webgl2" (can also draw with WebGL2) or "native".
+    pub build: &'static str,
     /// The camera's yaw and pitch in degrees and its distance.
     pub camera: [f64; 3],
     /// Samples per pixel of the 3D scene.
@@ -42,6 +44,7 @@ struct ApiState<'a> {
     axis_angle: AxisAngle,
     gimbal_lock: GimbalLock,
     backend: &'a str,
+    build: &'static str,
     lab: Option<&'static str>,
     camera: Camera,
     msaa: u32,
@@ -111,6 +114,7 @@ pub fn state_json(state: &AppState, snapshot: &Snapshot, around: Surroundings<'_
             margin_degrees: snapshot.gimbal.margin.to_degrees(),
         },
         backend: around.backend,
+        build: around.build,
         lab: state.lab().map(super::LabKind::name),
         camera: Camera {
             yaw_degrees: around.camera[0],
@@ -190,6 +194,7 @@ mod tests {
             &state.snapshot(),
             Surroundings {
                 backend: "webgl2",
+                build: "webgl2",
                 camera: [30.0, 20.0, 6.5],
                 msaa: 4,
                 welcome: false,
@@ -224,6 +229,7 @@ mod tests {
             "axis_angle",
             "gimbal_lock",
             "backend",
+            "build",
             "lab",
             "camera",
             "msaa",
@@ -260,6 +266,7 @@ mod tests {
             &state.snapshot(),
             Surroundings {
                 backend: "webgl2",
+                build: "webgl2",
                 camera: [0.0; 3],
                 msaa: 1,
                 welcome: false,

@@ -3,7 +3,8 @@
 //
 //   ROTLAB_URL  rotlab's dist/ served on loopback     HELLO_URL  the bare eframe + wgpu page
 //   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
-//   BENCH_ONLY=series  only the 10⁶-row series load
+//   BENCH_ONLY=series  only the 10⁶-row series load   BENCH_ONLY=loads  only the cold loads
+//   BENCH_NETWORK=RTT,MBIT  the cold loads over an emulated network (DevTools), e.g. 100,10
 // rotlab is loaded cold as a browser with WebGPU loads it (its WebGPU-only build on automatic) and
 // with `?backend=webgl2` (the WebGL2 build); the drag, idle and series figures are of the first.
 import { launch } from '../e2e/harness.mjs';
@@ -15,6 +16,7 @@ const BACKEND = process.env.BENCH_BACKEND || '';
 const VIEWPORT = { width: 1280, height: 720 };
 const DRAG_FRAMES = 300;
 const TRACED_FRAMES = 150;
+const NETWORK = process.env.BENCH_NETWORK ? process.env.BENCH_NETWORK.split(',').map(Number) : null;
 const IDLE_MS = 5000;
 
 // The loader's performance marks on the way to the first frame (web/rotlab.js), in order.
@@ -67,6 +69,11 @@ async function coldLoad(browser, base, backend) {
     const cdp = await context.newCDPSession(page);
     await cdp.send('Network.enable');
     await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
+    if (NETWORK) {
+      const [latency, mbit] = NETWORK;
+      const bytes = (mbit * 1e6) / 8;
+      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency, downloadThroughput: bytes, uploadThroughput: bytes });
+    }
     const errors = watch(page);
     const wasm = new Set();
     context.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.add(new URL(r.url()).pathname.split('/').pop()); });
@@ -289,6 +296,9 @@ const browser = await launch();
 try {
   if (process.env.BENCH_ONLY === 'series') {
     await seriesLoad(browser);
+  } else if (process.env.BENCH_ONLY === 'loads') {
+    await loads(browser, ROTLAB_URL, 'ready');
+    await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');
   } else {
     await loads(browser, ROTLAB_URL, 'ready');
     // The WebGL2 build, as a browser without WebGPU loads it.

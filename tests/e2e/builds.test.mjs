@@ -14,16 +14,20 @@ let browser;
 let server;
 let context;
 before(async () => { browser = await launch(); });
-afterEach(async () => {
+// Also in `after`: node runs no afterEach hook for a test that skipped itself, and a server left
+// open would keep the file's process alive.
+async function closeTest() {
   await context?.close();
   await server?.close();
   context = null;
   server = null;
-});
-after(async () => { await browser?.close(); });
+}
+afterEach(closeTest);
+after(async () => { await closeTest(); await browser?.close(); });
 
 /// A fresh server of dist/ and a fresh browser context (no HTTP cache, no service worker).
 async function freshContext() {
+  await closeTest();
   server = await serveDir(() => DIST);
   context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
   return context;

@@ -71,7 +71,16 @@ const RENDERER: [&str; 4] = ["eframe", "egui-wgpu", "wgpu", "rotlab_app"];
 /// builds compile (other than the [`RENDERER`]) has different features in the two.
 pub(crate) fn check_dependencies() -> Result {
     let [lean, full] = [&WEB_BUILDS[0], &WEB_BUILDS[1]].map(features);
-    let (lean, full) = (lean?, full?);
+    compare(&lean?, &full?)?;
+    eprintln!(
+        "xtask: web builds ok (no {} in the WebGPU build; shared crates built once)",
+        WEBGL_ONLY.join(", ")
+    );
+    Ok(())
+}
+
+/// [`check_dependencies`] on the two builds' dependencies ("name version" → features).
+fn compare(lean: &BTreeMap<String, String>, full: &BTreeMap<String, String>) -> Result {
     let name = |package: &str| package.split(' ').next().unwrap_or_default().to_owned();
     let heavy: Vec<&String> = lean
         .keys()
@@ -91,10 +100,6 @@ pub(crate) fn check_dependencies() -> Result {
         })
         .collect();
     if differ.is_empty() {
-        eprintln!(
-            "xtask: web builds ok (no {} in the WebGPU build; shared crates built once)",
-            WEBGL_ONLY.join(", ")
-        );
         Ok(())
     } else {
         Err(format!(
@@ -154,7 +159,7 @@ fn parse_tree(text: &str) -> BTreeMap<String, String> {
 
 #[cfg(test)]
 mod tests {
-    use super::parse_tree;
+    use super::{compare, parse_tree};
 
     #[test]
     fn reads_packages_and_features_from_cargo_tree() {
@@ -168,5 +173,27 @@ mod tests {
         assert_eq!(tree["rotlab_app v0.1.0"], "");
         assert_eq!(tree["web-sys v0.3.107"], "Window,default");
         assert_eq!(tree["wgpu v30.0.2"], "std,webgpu");
+    }
+
+    #[test]
+    fn the_webgl2_path_in_the_webgpu_build_fails() {
+        let lean = parse_tree("wgpu v30.0.2 [webgpu]\nwgpu-hal v30.0.2 [gles]\n");
+        let full = parse_tree("wgpu v30.0.2 [webgl,webgpu]\nwgpu-hal v30.0.2 [gles]\n");
+        let error = compare(&lean, &full).expect_err("wgpu-hal in the WebGPU build");
+        assert!(error.contains("wgpu-hal v30.0.2"), "{error}");
+    }
+
+    #[test]
+    fn shared_crates_must_have_equal_features_but_the_renderer_may_differ() {
+        let lean = parse_tree("wgpu v30.0.2 [webgpu]\negui v0.37.0 [default]\n");
+        let same =
+            parse_tree("wgpu v30.0.2 [webgl,webgpu]\negui v0.37.0 [default]\nnaga v30.0.2 []\n");
+        assert_eq!(compare(&lean, &same), Ok(()));
+        let other = parse_tree("wgpu v30.0.2 [webgpu]\negui v0.37.0 [default,log]\n");
+        let error = compare(&lean, &other).expect_err("egui's features differ");
+        assert!(
+            error.contains("egui v0.37.0: [default] in the WebGPU build, [default,log]"),
+            "{error}"
+        );
     }
 }

@@ -8,8 +8,30 @@
 // started again between two requests, losing its variables).
 const BUILD = '__ROTLAB_BUILD__';
 const CACHE = `rotlab-${BUILD}`;
-// Every file of dist/, listed by `cargo xtask dist`.
+// Every file of dist/ but the two builds' glue and wasm, listed by `cargo xtask dist`.
 const FILES = ['./', /*__ROTLAB_FILES__*/];
+// The files of each build (its snippets, glue and wasm last; `web/rotlab.js` imports one): cached once a page has used it,
+// never before, so a browser with WebGPU never downloads the WebGL2 build.
+const BUILDS = { /*__ROTLAB_BUILDS__*/ };
+
+// `cache: 'reload'` skips the HTTP cache: a host's max-age must not put the previous build's
+// files into this build's cache.
+const fresh = (file) => new Request(file, { cache: 'reload' });
+
+// The builds an earlier cache of rotlab held: a new version caches those builds, so that an
+// updated page still works offline, and no other.
+async function buildsInUse() {
+  const used = new Set();
+  for (const key of await caches.keys()) {
+    if (!key.startsWith('rotlab-') || key === CACHE) continue;
+    const old = await caches.open(key);
+    for (const [build, files] of Object.entries(BUILDS)) {
+      if (await old.match(files[files.length - 1], { ignoreSearch: true })) used.add(build);
+    }
+  }
+  return [...used];
+}
+
 const PAGES = 'rotlab:pages';
 const PAGES_KEY = './rotlab-pages.json';
 
@@ -44,10 +66,12 @@ async function prune() {
 }
 
 self.addEventListener('install', (event) => {
-  // `cache: 'reload'` skips the HTTP cache: a host's max-age must not put the previous build's
-  // files into this build's cache.
-  const requests = FILES.map((file) => new Request(file, { cache: 'reload' }));
-  event.waitUntil(caches.open(CACHE).then((cache) => cache.addAll(requests)).then(() => self.skipWaiting()));
+  event.waitUntil((async () => {
+    const files = [...FILES];
+    for (const build of await buildsInUse()) files.push(...BUILDS[build]);
+    await (await caches.open(CACHE)).addAll(files.map(fresh));
+    await self.skipWaiting();
+  })());
 });
 
 self.addEventListener('activate', (event) => {
@@ -64,6 +88,22 @@ self.addEventListener('activate', (event) => {
     await prune();
     await self.clients.claim();
   })());
+});
+
+// The loader's `{ rotlab: 1, method: 'cache-build', build }` once its build runs: the page may
+// have fetched it before this worker controlled the page. `no-cache` revalidates the copy the
+// page has just downloaded (a 304 from hosts that send ETag or Last-Modified) instead of
+// downloading it again.
+self.addEventListener('message', (event) => {
+  const data = event.data;
+  if (data === null || typeof data !== 'object' || data.rotlab !== 1 || data.method !== 'cache-build') return;
+  const files = Object.hasOwn(BUILDS, data.build) ? BUILDS[data.build] : null;
+  if (!files) return;
+  event.waitUntil(caches.open(CACHE).then(async (cache) => {
+    const missing = [];
+    for (const file of files) if (!(await cache.match(file, { ignoreSearch: true }))) missing.push(file);
+    await cache.addAll(missing.map((file) => new Request(file, { cache: 'no-cache' })));
+  }));
 });
 
 self.addEventListener('fetch', (event) => {

@@ -1,8 +1,9 @@
 //! `cargo xtask <command>`: build the web bundle, serve it, run every check.
 //!
-//! - `build` (alias `dist`): wasm32 release build, wasm-bindgen (as a library, no CLI download),
-//!   and a static `dist/` that works from any static host and from a sub-path, with `.br` and
-//!   `.gz` copies beside every file of at least 1 KiB that compresses (`compress.rs`).
+//! - `build` (alias `dist`): the two wasm32 release builds (WebGPU only, and WebGL2-capable;
+//!   `WEB_BUILDS`), wasm-bindgen (as a library, no CLI download), and a static `dist/` that works
+//!   from any static host and from a sub-path, with `.br` and `.gz` copies beside every file of at
+//!   least 1 KiB that compresses (`compress.rs`).
 //! - `serve [--port N]`: `build`, then serve `dist/` on <http://127.0.0.1:8080> (or N).
 //! - `test`: fmt, clippy (native and wasm32), the layering check, `cargo doc` with warnings
 //!   denied, `cargo test`, the wasm build and the browser end-to-end tests in `tests/`. This is the one command CI runs.
@@ -16,10 +17,13 @@ mod serve;
 #[cfg(test)]
 mod testdir;
 mod toolchain;
+mod web_builds;
 
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use web_builds::WEB_BUILDS;
 
 type Result<T = ()> = std::result::Result<T, String>;
 
@@ -179,41 +183,52 @@ fn build_dist() -> Result<PathBuf> {
 fn build_dist_with(profile: &str) -> Result<PathBuf> {
     // The build id shown in the UI ("rotlab 0.1.0 (abc1234)") names the commit.
     let build_id = git_short_hash().unwrap_or_else(|| "dev build".to_owned());
-    // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so link).
-    run_with_env(
-        &cargo_program(),
-        &[
+    let root = root();
+    let target_dir =
+        std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
+    let mut wasms = Vec::new();
+    for build in &WEB_BUILDS {
+        // `rustc --crate-type cdylib` so native builds of the lib stay a plain rlib (no slow .so
+        // link). The dependencies both builds share with the same features are built once.
+        let mut args = vec![
             "rustc",
             "--profile",
             profile,
             "--target",
             WASM_TARGET,
             "-p",
-            "rotlab_app",
+            build.package,
             "--lib",
             "--crate-type",
             "cdylib",
-        ],
-        &[("ROTLAB_BUILD", &build_id)],
-    )?;
-    let root = root();
-    let target_dir =
-        std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
-    let wasm = target_dir
-        .join(WASM_TARGET)
-        .join(profile)
-        .join("rotlab_app.wasm");
+        ];
+        args.extend(build.features);
+        let started = std::time::Instant::now();
+        run_with_env(&cargo_program(), &args, &[("ROTLAB_BUILD", &build_id)])?;
+        eprintln!(
+            "xtask: the {} build took {:.0} s",
+            build.backend,
+            started.elapsed().as_secs_f64()
+        );
+        let wasm = target_dir
+            .join(WASM_TARGET)
+            .join(profile)
+            .join(format!("{}.wasm", build.package));
+        wasms.push((wasm, build));
+    }
     let dist = root.join("dist");
     if dist.exists() {
         std::fs::remove_dir_all(&dist).map_err(|e| format!("cannot clear dist/: {e}"))?;
     }
-    let pkg = dist.join("pkg");
-    eprintln!(
-        "xtask: wasm-bindgen {} -> {}",
-        wasm.display(),
-        pkg.display()
-    );
-    bindgen(&wasm, "rotlab", &pkg)?;
+    for (wasm, build) in &wasms {
+        let out = dist.join(build.dir);
+        eprintln!(
+            "xtask: wasm-bindgen {} -> {}",
+            wasm.display(),
+            out.display()
+        );
+        bindgen(wasm, build.name, &out)?;
+    }
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist)?;
     // The fonts are compiled into the wasm (rotlab_app/src/fonts.rs); the page never fetches them.
@@ -242,24 +257,41 @@ fn git_short_hash() -> Option<String> {
     (out.status.success() && !hash.is_empty()).then_some(hash)
 }
 
-/// Fills in the service worker's build id (a hash of the wasm) and its list of files.
+/// Fills in the service worker's build id (a hash of every other file of `dist/`, so that any
+/// change makes a new cache), its list of files to cache on install (all but the builds) and each
+/// build's files (cached once a page has used that build).
 fn write_service_worker(dist: &Path) -> Result {
     let sw = dist.join("sw.js");
     let text =
         std::fs::read_to_string(&sw).map_err(|e| format!("cannot read {}: {e}", sw.display()))?;
-    let wasm = std::fs::read(dist.join("pkg/rotlab_bg.wasm"))
-        .map_err(|e| format!("cannot read the wasm: {e}"))?;
     let mut files = Vec::new();
     list_files(dist, dist, &mut files)?;
+    files.retain(|f| f.as_str() != "sw.js");
     files.sort();
+    let mut hash = Vec::new();
+    for file in &files {
+        let bytes =
+            std::fs::read(dist.join(file)).map_err(|e| format!("cannot read {file}: {e}"))?;
+        hash.extend(file.as_bytes());
+        hash.extend(fnv1a(&bytes).to_le_bytes());
+    }
+    let mut built = Vec::new();
+    let mut builds = Vec::new();
+    for build in &WEB_BUILDS {
+        let files = build.files(dist)?;
+        let quoted: Vec<String> = files.iter().map(|f| format!("'{f}'")).collect();
+        builds.push(format!("{}: [{}]", build.backend, quoted.join(", ")));
+        built.extend(files);
+    }
     let listed: Vec<String> = files
         .iter()
-        .filter(|f| f.as_str() != "sw.js")
+        .filter(|f| !built.contains(f))
         .map(|f| format!("'{f}'"))
         .collect();
     let text = text
-        .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&wasm)))
-        .replace("/*__ROTLAB_FILES__*/", &listed.join(", "));
+        .replace("__ROTLAB_BUILD__", &format!("{:016x}", fnv1a(&hash)))
+        .replace("/*__ROTLAB_FILES__*/", &listed.join(", "))
+        .replace("/*__ROTLAB_BUILDS__*/", &builds.join(", "));
     std::fs::write(&sw, text).map_err(|e| format!("cannot write {}: {e}", sw.display()))
 }
 
@@ -340,6 +372,7 @@ fn test() -> Result {
     ensure_system_packages()?;
     cargo(&["fmt", "--all", "--check"])?;
     check_core_layering()?;
+    web_builds::check_dependencies()?;
     // xtask natively (a check build of its own dependencies only); the web crates for wasm32.
     cargo(&[
         "clippy",
@@ -358,10 +391,22 @@ fn test() -> Result {
         "rotlab_core",
         "-p",
         "hello",
+        "-p",
+        "rotlab_webgl",
         "--target",
         WASM_TARGET,
     ];
     cargo(&[&["clippy"][..], &web, &["--", "-D", "warnings"]].concat())?;
+    // The WebGPU-only build's configuration: the app without `webgl` compiles against other
+    // features of eframe, egui-wgpu and wgpu (only those and the app are checked again).
+    let lean = [
+        "-p",
+        "rotlab_app",
+        "--no-default-features",
+        "--target",
+        WASM_TARGET,
+    ];
+    cargo(&[&["clippy"][..], &lean, &["--", "-D", "warnings"]].concat())?;
     // Broken intra-doc links and malformed doc comments fail like lints do. The web crates are
     // documented for wasm32 and xtask for the host, right after their clippy passes: rustdoc then
     // reuses the dependencies' metadata those passes built (a host doc of the whole workspace

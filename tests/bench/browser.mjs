@@ -8,6 +8,7 @@
 // rotlab is loaded cold as a browser with WebGPU loads it (its WebGPU-only build on automatic) and
 // with `?backend=webgl2` (the WebGL2 build); the drag, idle and series figures are of the first.
 import { launch } from '../e2e/harness.mjs';
+import { coldPage, recordReady } from './cold.mjs';
 
 const ROTLAB_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
 const HELLO_URL = process.env.HELLO_URL;
@@ -16,7 +17,6 @@ const BACKEND = process.env.BENCH_BACKEND || '';
 const VIEWPORT = { width: 1280, height: 720 };
 const DRAG_FRAMES = 300;
 const TRACED_FRAMES = 150;
-const NETWORK = process.env.BENCH_NETWORK ? process.env.BENCH_NETWORK.split(',').map(Number) : null;
 const IDLE_MS = 5000;
 
 // The loader's performance marks on the way to the first frame (web/rotlab.js), in order.
@@ -26,20 +26,6 @@ const MARKS = [
   ['started', 'rotlab-started'],
   ['first_frame', 'rotlab-first-frame'],
 ];
-
-// Runs before the page's scripts: notes `performance.now()` (ms since navigation start) the moment
-// `rotlab.ready` resolves, whenever the loader assigns `window.rotlab`.
-function recordReady() {
-  let api;
-  Object.defineProperty(window, 'rotlab', {
-    configurable: true,
-    get() { return api; },
-    set(value) {
-      api = value;
-      value.ready.then(() => { window.__benchReadyMs = performance.now(); }, () => {});
-    },
-  });
-}
 
 /// Waits for `rotlab.ready`, failing (instead of hanging) on a page error or after 60 s.
 async function ready(page, errors) {
@@ -55,6 +41,16 @@ function watch(page) {
   return errors;
 }
 
+/// rotlab's page in a fresh context, once `rotlab.ready` has resolved. Close `context` when done.
+async function openReady(browser) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = watch(page);
+  await page.goto(url(ROTLAB_URL));
+  await ready(page, errors);
+  return { context, page };
+}
+
 function url(base, backend = BACKEND) {
   return backend ? `${base}?backend=${backend}` : base;
 }
@@ -63,17 +59,8 @@ function url(base, backend = BACKEND) {
 /// Returns the ms from navigation to `rotlab.ready` and to each of the loader's marks, and the
 /// wasm files the page fetched.
 async function coldLoad(browser, base, backend) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const { context, page } = await coldPage(browser, VIEWPORT);
   try {
-    const page = await context.newPage();
-    const cdp = await context.newCDPSession(page);
-    await cdp.send('Network.enable');
-    await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-    if (NETWORK) {
-      const [latency, mbit] = NETWORK;
-      const bytes = (mbit * 1e6) / 8;
-      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency, downloadThroughput: bytes, uploadThroughput: bytes });
-    }
     const errors = watch(page);
     const wasm = new Set();
     context.on('request', (r) => { if (r.url().endsWith('.wasm')) wasm.add(new URL(r.url()).pathname.split('/').pop()); });
@@ -117,12 +104,8 @@ async function loads(browser, base, key, backend = BACKEND) {
 /// Drags the body (orbit on the scene, right of the panel) until ≥ DRAG_FRAMES frames were drawn,
 /// then reads the app's own per-frame CPU times; then counts frames drawn in IDLE_MS of idle.
 async function dragAndIdle(browser) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const { context, page } = await openReady(browser);
   try {
-    const page = await context.newPage();
-    const errors = watch(page);
-    await page.goto(url(ROTLAB_URL));
-    await ready(page, errors);
     const backend = await page.evaluate(() => window.rotlab.state()?.backend ?? 'unknown');
     console.log(`backend=${backend}`);
     const frames = () => page.evaluate(() => window.rotlab.frames());
@@ -250,12 +233,8 @@ function printTrace(prefix, { cpu, wall }) {
 /// rotlab.loadSeries, then draws the series lab once: the time of each and the wasm memory
 /// before and after (it only grows).
 async function seriesLoad(browser) {
-  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const { context, page } = await openReady(browser);
   try {
-    const page = await context.newPage();
-    const errors = watch(page);
-    await page.goto(url(ROTLAB_URL));
-    await ready(page, errors);
     const r = await page.evaluate(async () => {
       const rows = 1_000_000;
       const lines = ['t,w,x,y,z'];

@@ -5,37 +5,22 @@
 //   node tests/bench/first-frame.mjs URL…      (each URL with its ?backend=…)
 //   BENCH_LOADS cold loads per URL (default 10)   BENCH_NETWORK=RTT,MBIT an emulated network
 import { launch } from '../e2e/harness.mjs';
+import { coldPage, recordReady } from './cold.mjs';
 
 const LOADS = Number(process.env.BENCH_LOADS || 10);
-const NETWORK = process.env.BENCH_NETWORK ? process.env.BENCH_NETWORK.split(',').map(Number) : null;
 const MARKS = ['rotlab-build-picked', 'rotlab-wasm', 'rotlab-started', 'rotlab-first-frame'];
 
 async function coldLoad(browser, url) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  const { context, page } = await coldPage(browser);
   try {
-    const page = await context.newPage();
-    const cdp = await context.newCDPSession(page);
-    await cdp.send('Network.enable');
-    await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-    if (NETWORK) {
-      const bytes = (NETWORK[1] * 1e6) / 8;
-      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency: NETWORK[0], downloadThroughput: bytes, uploadThroughput: bytes });
-    }
     const errors = [];
     page.on('pageerror', (e) => errors.push(String(e)));
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    await page.addInitScript(() => {
-      let value;
-      Object.defineProperty(window, 'rotlab', {
-        configurable: true,
-        get: () => value,
-        set: (v) => { value = v; v.ready.then(() => { window.__readyMs = performance.now(); }); },
-      });
-    });
+    await page.addInitScript(recordReady);
     await page.goto(url);
-    await page.waitForFunction(() => window.__readyMs !== undefined, null, { timeout: 60000 });
+    await page.waitForFunction(() => window.__benchReadyMs !== undefined, null, { timeout: 60000 });
     if (errors.length) throw new Error(`${url}: ${errors.join('; ')}`);
-    return page.evaluate((marks) => [window.__readyMs, ...marks.map((m) => performance.getEntriesByName(m)[0]?.startTime)], MARKS);
+    return page.evaluate((marks) => [window.__benchReadyMs, ...marks.map((m) => performance.getEntriesByName(m)[0]?.startTime)], MARKS);
   } finally {
     await context.close();
   }

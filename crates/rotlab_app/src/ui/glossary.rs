@@ -2,7 +2,7 @@
 //! definition. [`text`] underlines a term where it first appears in a text; hovering it shows the
 //! definition, and a tap (touch screens have no hover) or a click opens it in a small popup.
 
-use egui::{Color32, RichText, Ui};
+use egui::{RichText, Ui};
 
 /// Each term as it is written (matched regardless of ASCII case) and its definition.
 pub const TERMS: [(&str, &str); 10] = [
@@ -153,7 +153,10 @@ pub fn text(ui: &mut Ui, text: &str, style: impl Fn(RichText) -> RichText) {
         .map(|&(from, to, def)| (term_rects(&galley, from, to, origin), def))
         .collect();
     let pinned_id = response.id.with("glossary pinned");
-    let mut pinned: Option<usize> = ui.data(|d| d.get_temp(pinned_id));
+    // Stored as an Option (None: nothing pinned), so read back as one.
+    let mut pinned: Option<usize> = ui
+        .data(|d| d.get_temp::<Option<usize>>(pinned_id))
+        .flatten();
     let pointer = ui.input(|i| i.pointer.interact_pos());
     let over = |p: egui::Pos2| {
         rects
@@ -225,11 +228,6 @@ pub fn plain(text: RichText) -> RichText {
     text
 }
 
-/// `text` coloured `color`.
-pub fn colored(color: Color32) -> impl Fn(RichText) -> RichText {
-    move |t| t.color(color)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -250,5 +248,83 @@ mod tests {
                 .all(|(_, d)| d.is_none())
         );
         assert!(definition("Gimbal Lock").is_some_and(|d| d.starts_with("Gimbal lock:")));
+    }
+
+    /// The texts painted in a frame's output.
+    fn painted(out: &egui::FullOutput) -> Vec<String> {
+        fn walk(shape: &egui::Shape, out: &mut Vec<String>) {
+            match shape {
+                egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, out)),
+                egui::Shape::Text(t) => out.push(t.galley.text().to_owned()),
+                _ => {}
+            }
+        }
+        let mut texts = Vec::new();
+        for c in &out.shapes {
+            walk(&c.shape, &mut texts);
+        }
+        texts
+    }
+
+    #[test]
+    fn hovering_a_term_shows_its_definition_and_a_click_pins_it() {
+        let ctx = egui::Context::default();
+        ctx.global_style_mut(|s| s.interaction.tooltip_delay = 0.0);
+        let line = "Rotations here are active.";
+        let def = definition("active").expect("in the glossary");
+        let label = std::cell::Cell::new(egui::Rect::NOTHING);
+        let frame = |events: Vec<egui::Event>, t: f64| {
+            let input = egui::RawInput {
+                events,
+                time: Some(t),
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::vec2(800.0, 600.0),
+                )),
+                ..Default::default()
+            };
+            let mut out = ctx.run_ui(input, |ui| {
+                label.set(ui.scope(|ui| text(ui, line, plain)).response.rect);
+            });
+            out.textures_delta.clear(); // no renderer here
+            out
+        };
+        let out = frame(vec![], 0.0);
+        assert!(!painted(&out).iter().any(|t| t == def), "nothing shown yet");
+        // "active" ends the line, before the full stop: just left of the label's right end.
+        let label = label.get();
+        let on_term = egui::pos2(label.right() - 12.0, label.center().y);
+        let off_term = egui::pos2(label.left() + 4.0, label.center().y);
+        let hover = |p| vec![egui::Event::PointerMoved(p)];
+        frame(hover(on_term), 0.1);
+        let out = frame(hover(on_term), 0.2);
+        assert!(painted(&out).iter().any(|t| t == def), "hover shows it");
+        frame(hover(off_term), 0.3);
+        let out = frame(hover(off_term), 0.4);
+        assert!(
+            !painted(&out).iter().any(|t| t == def),
+            "not over the plain words"
+        );
+        let click = |p, pressed| egui::Event::PointerButton {
+            pos: p,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        };
+        frame(
+            vec![egui::Event::PointerMoved(on_term), click(on_term, true)],
+            0.5,
+        );
+        frame(vec![click(on_term, false)], 0.55);
+        frame(hover(egui::pos2(700.0, 500.0)), 0.6);
+        let out = frame(hover(egui::pos2(700.0, 500.0)), 0.7);
+        assert!(painted(&out).iter().any(|t| t == def), "a tap pins it");
+        frame(vec![click(egui::pos2(700.0, 500.0), true)], 0.8);
+        frame(vec![click(egui::pos2(700.0, 500.0), false)], 0.85);
+        let out = frame(vec![], 0.9);
+        assert!(
+            !painted(&out).iter().any(|t| t == def),
+            "a click elsewhere unpins it"
+        );
     }
 }

@@ -455,3 +455,22 @@ fn the_tours_closing_step_opens_a_lab_by_name() {
         Some(rotlab_app::state::LabKind::TwoD)
     );
 }
+
+/// The belt and compare steps show those labs' controls under the step: the 360°/720° choice and
+/// the examples with the distances.
+#[test]
+fn the_belt_and_compare_steps_show_their_labs_controls() {
+    let mut harness = app("lab=tour");
+    press_n(&mut harness, 18);
+    assert_step(&harness, 19);
+    assert!(common::shows(&harness, "turn the body"));
+    harness
+        .get_by_role_and_label(Role::RadioButton, "360°")
+        .click();
+    settle(&mut harness);
+    assert!(common::shows(&harness, "360°: the same deformation"));
+    press_n(&mut harness, 4);
+    assert_step(&harness, 23);
+    assert!(common::shows(&harness, "example: 340° vs 20°"));
+    assert!(common::shows(&harness, "geodesic angle θ = "));
+}

@@ -4,13 +4,14 @@
 //! plots stop jumping.
 //!
 //! Every pass works on a copy: [`clean`] takes the series as recorded and returns a cleaned one,
-//! so turning a pass off is cleaning the recording again without it.
+//! so turning a pass off is cleaning the recording again without it. For a long recording,
+//! [`super::rows`] gives the same values row by row without the copy.
 
 use glam::DQuat;
 
 use super::Series;
-use crate::space::AngularVelocity;
-use crate::{EulerConvention, Rotation};
+use super::rows::{Cleaning, LockSpans, step_speed};
+use crate::{EulerAngles, EulerConvention, Rotation};
 
 /// A step in time this many times the median step or more is flagged as a gap.
 pub const GAP_FACTOR: f64 = 3.0;
@@ -33,14 +34,40 @@ pub const GAP_FACTOR: f64 = 3.0;
 /// ```
 #[must_use = "the count of flips is the pass's report"]
 pub fn sign_continuity(quats: &mut [DQuat]) -> usize {
+    let mut fix = SignFix::default();
     let mut flips = 0;
-    for i in 1..quats.len() {
-        if quats[i].dot(quats[i - 1]) < 0.0 {
-            quats[i] = -quats[i];
-            flips += 1;
-        }
+    for q in quats.iter_mut() {
+        let flipped;
+        (*q, flipped) = fix.next(*q);
+        flips += usize::from(flipped);
     }
     flips
+}
+
+/// [`sign_continuity`] row by row: fed the quaternions in order, says which to flip.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SignFix {
+    /// The previous row, as fixed.
+    prev: Option<DQuat>,
+}
+
+impl SignFix {
+    /// The next row as fixed (−q if its dot product with the fixed previous row is negative), and
+    /// whether it was flipped.
+    #[must_use]
+    pub fn next(&mut self, q: DQuat) -> (DQuat, bool) {
+        let flip = self.prev.is_some_and(|p| q.dot(p) < 0.0);
+        let q = if flip { -q } else { q };
+        self.prev = Some(q);
+        (q, flip)
+    }
+}
+
+/// `q` scaled to unit length (unchanged if it is zero), and its norm: the step of [`renormalise`].
+#[must_use]
+pub fn unit(q: DQuat) -> (DQuat, f64) {
+    let n = q.length();
+    (if n > 0.0 { q / n } else { q }, n)
 }
 
 /// Scales every quaternion to unit length. Returns the worst norm error `|‖q‖ − 1|` found.
@@ -57,11 +84,9 @@ pub fn sign_continuity(quats: &mut [DQuat]) -> usize {
 pub fn renormalise(quats: &mut [DQuat]) -> f64 {
     let mut worst = 0.0_f64;
     for q in quats.iter_mut() {
-        let n = q.length();
+        let n;
+        (*q, n) = unit(*q);
         worst = worst.max((n - 1.0).abs());
-        if n > 0.0 {
-            *q /= n;
-        }
     }
     worst
 }
@@ -94,22 +119,44 @@ pub fn worst_norm_error(quats: &[DQuat]) -> f64 {
 /// ```
 #[must_use = "the count of jumps removed is the pass's report"]
 pub fn unwrap_angles(angles: &mut [[f64; 3]]) -> usize {
-    use std::f64::consts::{PI, TAU};
-    let mut jumps = 0;
-    let mut offset = [0.0_f64; 3];
-    for i in 1..angles.len() {
-        for k in 0..3 {
-            let raw = angles[i][k] + offset[k];
-            let step = raw - angles[i - 1][k];
-            if step.abs() > PI {
-                let turns = (step / TAU).round();
-                offset[k] -= turns * TAU;
-                jumps += 1;
-            }
-            angles[i][k] += offset[k];
-        }
+    let mut unwrap = Unwrap::default();
+    for a in angles.iter_mut() {
+        *a = unwrap.next(*a);
     }
-    jumps
+    unwrap.jumps
+}
+
+/// [`unwrap_angles`] row by row: fed the angles in order, returns them unwrapped.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Unwrap {
+    /// The multiple of 2π added to each column from now on.
+    offset: [f64; 3],
+    /// The previous row, unwrapped.
+    prev: Option<[f64; 3]>,
+    /// Jumps removed so far (each angle of each row counts once).
+    pub jumps: usize,
+}
+
+impl Unwrap {
+    /// The next row's angles (radians), unwrapped against the previous row.
+    #[must_use]
+    pub fn next(&mut self, mut angles: [f64; 3]) -> [f64; 3] {
+        use std::f64::consts::{PI, TAU};
+        if let Some(prev) = self.prev {
+            for k in 0..3 {
+                let raw = angles[k] + self.offset[k];
+                let step = raw - prev[k];
+                if step.abs() > PI {
+                    let turns = (step / TAU).round();
+                    self.offset[k] -= turns * TAU;
+                    self.jumps += 1;
+                }
+                angles[k] += self.offset[k];
+            }
+        }
+        self.prev = Some(angles);
+        angles
+    }
 }
 
 /// A step in time much longer than the others (or one that does not go forward).
@@ -224,28 +271,8 @@ pub struct Report {
 /// ```
 #[must_use]
 pub fn clean(series: &Series, passes: Passes) -> (Series, Report) {
-    let mut quats = series.quats.clone();
-    let worst = if passes.renormalise {
-        renormalise(&mut quats)
-    } else {
-        worst_norm_error(&quats)
-    };
-    let switches = quats.windows(2).filter(|w| w[1].dot(w[0]) < 0.0).count();
-    let flips = passes.sign.then(|| sign_continuity(&mut quats));
-    let report = Report {
-        worst_norm_error: worst,
-        renormalised: passes.renormalise,
-        flips,
-        switches,
-        gaps: time_gaps(&series.time),
-    };
-    (
-        Series {
-            time: series.time.clone(),
-            quats,
-        },
-        report,
-    )
+    let (cleaning, report) = Cleaning::new(series, passes);
+    (cleaning.apply(series), report)
 }
 
 /// The Euler angles (radians) of every row in `convention` (the core's [`Rotation::to_euler`]),
@@ -269,19 +296,25 @@ pub fn euler_angles(
 ) -> (Vec<[f64; 3]>, Vec<f64>, usize) {
     let mut angles = Vec::with_capacity(quats.len());
     let mut margins = Vec::with_capacity(quats.len());
-    for q in quats {
-        let e = Rotation::from_dquat(*q)
-            .unwrap_or_default()
-            .to_euler(convention);
-        angles.push(e.angles);
+    let mut unwrapping = unwrap.then(Unwrap::default);
+    for &q in quats {
+        let e = euler_of(q, convention);
+        angles.push(match &mut unwrapping {
+            Some(u) => u.next(e.angles),
+            None => e.angles,
+        });
         margins.push(e.gimbal.margin);
     }
-    let jumps = if unwrap {
-        unwrap_angles(&mut angles)
-    } else {
-        0
-    };
-    (angles, margins, jumps)
+    (angles, margins, unwrapping.map_or(0, |u| u.jumps))
+}
+
+/// The Euler angles of one recorded quaternion in `convention` (normalised first; a zero
+/// quaternion reads as the identity).
+#[must_use]
+pub fn euler_of(q: DQuat, convention: EulerConvention) -> EulerAngles {
+    Rotation::from_dquat(q)
+        .unwrap_or_default()
+        .to_euler(convention)
 }
 
 /// The time spans (seconds, first and last row's time) in which the gimbal margin is below
@@ -295,20 +328,11 @@ pub fn euler_angles(
 /// ```
 #[must_use]
 pub fn lock_spans(time: &[f64], margins: &[f64], within: f64) -> Vec<(f64, f64)> {
-    let mut spans: Vec<(f64, f64)> = Vec::new();
-    let mut open = false;
+    let mut spans = LockSpans::new(within);
     for (&t, &m) in time.iter().zip(margins) {
-        if m < within {
-            match (open, spans.last_mut()) {
-                (true, Some(last)) => last.1 = t,
-                _ => spans.push((t, t)),
-            }
-            open = true;
-        } else {
-            open = false;
-        }
+        spans.push(t, m);
     }
-    spans
+    spans.spans
 }
 
 /// |ω| (radians per second) of every row: the mean angular velocity of the step to the next row
@@ -325,22 +349,11 @@ pub fn lock_spans(time: &[f64], margins: &[f64], within: f64) -> Vec<(f64, f64)>
 /// ```
 #[must_use]
 pub fn angular_speed(series: &Series) -> Vec<f64> {
-    // Row by row, without a second copy of the rotations (a recording may have 10⁶ rows).
-    let rotation = |q: &DQuat| Rotation::from_dquat(*q).unwrap_or_default();
     let mut out: Vec<f64> = series
         .quats
         .windows(2)
         .zip(series.time.windows(2))
-        .map(|(q, t)| {
-            let dt = t[1] - t[0];
-            if dt > 0.0 {
-                AngularVelocity::between(&rotation(&q[0]), &rotation(&q[1]), dt)
-                    .world
-                    .length()
-            } else {
-                0.0
-            }
-        })
+        .map(|(q, t)| step_speed(q[0], q[1], t[1] - t[0]))
         .collect();
     if let Some(&last) = out.last() {
         out.push(last);

@@ -11,6 +11,8 @@
 //!   counted from 1, the header included) and its column; the rows that parsed are kept.
 //! - [`clean`]: separate passes, each reporting what it did: quaternion sign continuity,
 //!   renormalisation, Euler unwrapping, gaps in time.
+//! - [`rows`]: the cleaned rows and what is derived from them (angles, margins, |ω|) one at a
+//!   time, without a copy of a long recording.
 //! - [`export`]: CSV that reads back to the same series bit for bit.
 //! - [`device`]: the W3C `DeviceOrientationEvent` angles as a rotation.
 
@@ -18,6 +20,7 @@ pub mod clean;
 pub mod device;
 pub mod export;
 pub mod parse;
+pub mod rows;
 
 #[cfg(test)]
 mod tests;

@@ -168,10 +168,24 @@ impl SeriesParser {
         self.carry.push_str(rest);
     }
 
+    /// Makes room for `rows` more rows at once (an estimate from the text's length: a long
+    /// recording then never grows its vectors by copying them).
+    pub fn reserve(&mut self, rows: usize) {
+        self.series.time.reserve_exact(rows);
+        self.series.quats.reserve_exact(rows);
+    }
+
     /// Bytes fed so far.
     #[must_use]
     pub fn bytes(&self) -> usize {
         self.bytes
+    }
+
+    /// The columns' mapping, once known: the one given, or the one detected from the first data
+    /// rows (as many as detection needs, 20, or all of a shorter text once [`Self::finish`]ed).
+    #[must_use]
+    pub fn mapping(&self) -> Option<&Mapping> {
+        self.mapping.as_ref()
     }
 
     /// Rows read so far (parsed without error).
@@ -301,8 +315,16 @@ impl SeriesParser {
     fn row(&mut self, line: usize, fields: &[String], index: usize) {
         match self.read_row(line, fields, index) {
             Ok((t, q)) => {
-                self.series.time.push(t);
-                self.series.quats.push(q);
+                let s = &mut self.series;
+                if s.time.len() == s.time.capacity() {
+                    // Grown by a quarter, not doubled: a long recording's vectors are most of the
+                    // memory, and a doubling holds three times a vector's size while it copies.
+                    let more = (s.time.len() / 4).max(1024);
+                    s.time.reserve_exact(more);
+                    s.quats.reserve_exact(more);
+                }
+                s.time.push(t);
+                s.quats.push(q);
             }
             Err(e) => self.error(e),
         }

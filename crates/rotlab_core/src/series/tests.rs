@@ -380,3 +380,35 @@ fn the_aircraft_example_passes_the_lock_and_its_wraps_are_unwrapped() {
         clean::euler_angles(&import.series.quats, EulerConvention::NOTES_XYZ, true);
     assert!(biggest(&unwrapped) < 0.1);
 }
+
+/// `rows` (what the series lab derives from a long recording, row by row) gives exactly what the
+/// whole-series functions give, for every combination of passes, on both example sets.
+#[test]
+fn rows_one_at_a_time_equal_the_whole_series_functions() {
+    use super::rows::{Cleaning, Rows};
+    for text in [IMU, AIRCRAFT] {
+        let series = parse(text, None).expect("reads").series;
+        for (renormalise, sign, unwrap) in (0..8).map(|k| (k & 1 == 1, k & 2 == 2, k & 4 == 4)) {
+            let passes = Passes { renormalise, sign };
+            let (cleaned, report) = clean::clean(&series, passes);
+            let (cleaning, report_rows) = Cleaning::new(&series, passes);
+            assert_eq!(report_rows, report);
+            let conv = EulerConvention::NOTES_XYZ;
+            let (angles, margins, jumps) = clean::euler_angles(&cleaned.quats, conv, unwrap);
+            let speed = clean::angular_speed(&cleaned);
+            let mut rows = Rows::new(&series, &cleaning, conv, unwrap);
+            let mut n = 0;
+            for (i, row) in rows.by_ref().enumerate() {
+                assert_eq!(row.t, cleaned.time[i]);
+                assert_eq!(row.quat, cleaned.quats[i], "row {i} {passes:?}");
+                assert_eq!(row.angles, angles[i], "row {i} {passes:?} unwrap {unwrap}");
+                assert_eq!(row.margin, margins[i]);
+                assert_eq!(row.speed, speed[i], "row {i}");
+                n += 1;
+            }
+            assert_eq!(n, series.len());
+            assert_eq!(rows.jumps(), jumps);
+            assert_eq!(cleaning.apply(&series), cleaned);
+        }
+    }
+}

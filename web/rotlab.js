@@ -18,6 +18,9 @@ const BUILDS = {
   webgl2: { glue: './pkg/webgl/rotlab_webgl.js', wasm: './pkg/webgl/rotlab_webgl_bg.wasm' },
 };
 const ADAPTER_TIMEOUT_MS = 1500;
+// rotlab.loadSeries hands its text to the wasm in parts of at least this many characters (cut
+// after a line end): the first part is where the columns are detected (from its first 20 rows).
+const SERIES_PART_CHARS = 4 * 1024 * 1024;
 
 const status = document.getElementById('rotlab_status');
 let canvas = document.getElementById('rotlab_canvas');
@@ -197,7 +200,18 @@ window.rotlab = Object.freeze({
     if (options !== undefined && options !== null && (typeof options !== 'object' || Array.isArray(options))) {
       return "rotlab.loadSeries expects options as an object, e.g. { quaternion: 'xyzw' }";
     }
-    return handle.load_series(text, options == null ? '' : JSON.stringify(options)) ?? null;
+    // Handed over in parts cut after a line end, so that the wasm memory never holds a long
+    // text whole (a 10⁶-row recording is ~66 MB of text beside its 40 MB series).
+    if (!handle.load_series_begin(options == null ? '' : JSON.stringify(options), text.length)) {
+      return 'rotlab is not running yet (wait for rotlab.ready)';
+    }
+    for (let at = 0; at < text.length;) {
+      const cut = text.indexOf('\n', at + SERIES_PART_CHARS);
+      const end = cut < 0 ? text.length : cut + 1;
+      handle.load_series_part(text.slice(at, end));
+      at = end;
+    }
+    return handle.load_series_end() ?? null;
   },
   set(text) {
     if (!handle) return 'rotlab is not running yet (wait for rotlab.ready)';

@@ -229,13 +229,17 @@ function printTrace(prefix, { cpu, wall }) {
   console.log(`${prefix}frame_wall_ms_p50=${quantile(wall, 0.5).toFixed(2)}`);
 }
 
-/// Loads a 10⁶-row recording (t,w,x,y,z: a turn about a tilted axis, 100 Hz) with
-/// rotlab.loadSeries, then draws the series lab once: the time of each and the wasm memory
-/// before and after (it only grows).
-async function seriesLoad(browser) {
+/// Loads a 10⁶-row recording (t,w,x,y,z: a turn about a tilted axis, 100 Hz) in a fresh page,
+/// `how`: 'paste' with rotlab.loadSeries (one synchronous call), or 'drop' as a File dropped on
+/// the canvas (read in slices, a part per frame); then waits until the series lab has drawn
+/// twice: the time of each and the wasm memory before and after (it only grows, so the after is
+/// the peak). Prints `series_…` (paste) or `series_drop_…` figures.
+async function seriesLoad(browser, how) {
   const { context, page } = await openReady(browser);
+  let crashed = false;
+  page.on('crash', () => { crashed = true; });
   try {
-    const r = await page.evaluate(async () => {
+    const r = await page.evaluate(async (how) => {
       const rows = 1_000_000;
       const lines = ['t,w,x,y,z'];
       for (let k = 0; k < rows; k++) {
@@ -244,28 +248,44 @@ async function seriesLoad(browser) {
         lines.push(`${k / 100},${Math.cos(h)},${0.6 * s},${0},${0.8 * s}`);
       }
       const text = lines.join('\n');
-      const before = window.rotlab.wasmMemoryBytes();
-      const t0 = performance.now();
-      const error = window.rotlab.loadSeries(text);
-      const t1 = performance.now();
-      const frames = window.rotlab.frames();
-      await new Promise((done) => {
+      const twoFrames = () => new Promise((done) => {
+        const frames = window.rotlab.frames();
         const wait = () => (window.rotlab.frames() > frames + 1 ? done() : requestAnimationFrame(wait));
         requestAnimationFrame(wait);
       });
+      const before = window.rotlab.wasmMemoryBytes();
+      const t0 = performance.now();
+      let error = null;
+      if (how === 'paste') {
+        error = window.rotlab.loadSeries(text);
+      } else {
+        const data = new DataTransfer();
+        data.items.add(new File([text], 'bench.csv', { type: 'text/csv' }));
+        const canvas = document.getElementById('rotlab_canvas');
+        for (const type of ['dragenter', 'dragover', 'drop']) {
+          canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+        }
+        await new Promise((done) => {
+          const wait = () => (window.rotlab.state().series?.rows === rows ? done() : setTimeout(wait, 20));
+          wait();
+        });
+      }
+      const t1 = performance.now();
+      await twoFrames();
       const t2 = performance.now();
       return {
         error, bytes: text.length, load: t1 - t0, draw: t2 - t1, before,
         after: window.rotlab.wasmMemoryBytes(), rows: window.rotlab.state().series?.rows,
       };
-    });
+    }, how).catch((e) => { throw new Error(`the series ${how} page ${crashed ? 'crashed' : 'failed'}: ${e.message}`); });
     if (r.error) throw new Error(`loadSeries: ${r.error}`);
-    console.log(`series_rows=${r.rows}`);
-    console.log(`series_mib=${(r.bytes / 1048576).toFixed(1)}`);
-    console.log(`series_load_ms=${r.load.toFixed(0)}`);
-    console.log(`series_first_frames_ms=${r.draw.toFixed(0)}`);
-    console.log(`series_wasm_mib_before=${(r.before / 1048576).toFixed(1)}`);
-    console.log(`series_wasm_mib_after=${(r.after / 1048576).toFixed(1)}`);
+    const p = how === 'paste' ? 'series_' : 'series_drop_';
+    console.log(`${p}rows=${r.rows}`);
+    console.log(`${p}mib=${(r.bytes / 1048576).toFixed(1)}`);
+    console.log(`${p}load_ms=${r.load.toFixed(0)}`);
+    console.log(`${p}first_frames_ms=${r.draw.toFixed(0)}`);
+    console.log(`${p}wasm_mib_before=${(r.before / 1048576).toFixed(1)}`);
+    console.log(`${p}wasm_mib_after=${(r.after / 1048576).toFixed(1)}`);
   } finally {
     await context.close();
   }
@@ -274,7 +294,8 @@ async function seriesLoad(browser) {
 const browser = await launch();
 try {
   if (process.env.BENCH_ONLY === 'series') {
-    await seriesLoad(browser);
+    await seriesLoad(browser, 'paste');
+    await seriesLoad(browser, 'drop');
   } else if (process.env.BENCH_ONLY === 'loads') {
     await loads(browser, ROTLAB_URL, 'ready');
     await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');
@@ -284,7 +305,8 @@ try {
     await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');
     if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
     await dragAndIdle(browser);
-    await seriesLoad(browser);
+    await seriesLoad(browser, 'paste');
+    await seriesLoad(browser, 'drop');
   }
 } finally {
   await browser.close();

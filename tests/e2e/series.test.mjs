@@ -65,6 +65,48 @@ test('a file dropped on the canvas is read into the series lab', async () => {
   assert.deepEqual(errors, []);
 });
 
+// A long recording reaches the wasm in parts (loadSeries: 4 Mi characters; a dropped file:
+// 2 MiB slices of the File): no row may be lost or read twice where a part ends.
+const LONG_ROWS = 90000;
+/// `rows` rows of a turn about x: without a header as t,x,y,z,w; with one (and a comment with
+/// characters of two bytes in UTF-8) as t,w,x,y,z.
+function longText(rows, header) {
+  const lines = header ? ['# a long recording: °, α, β in a comment', 't,w,x,y,z'] : [];
+  for (let k = 0; k < rows; k++) {
+    const [t, s, c] = [(k * 0.01).toFixed(2), Math.sin(k * 1e-4), Math.cos(k * 1e-4)];
+    lines.push(header ? `${t},${c},${s},0,0` : `${t},${s},0,0,${c}`);
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+test('a long text and a long dropped file are read in parts, every row once', async () => {
+  const { page, errors } = await open(browser);
+  const plain = longText(LONG_ROWS, false);
+  assert.ok(plain.length > 4 * 1024 * 1024, `${plain.length} characters: more than one part`);
+  const ok = await page.evaluate((t) => window.rotlab.loadSeries(t, { quaternion: 'xyzw', time: 's' }), plain);
+  assert.equal(ok, null);
+  let s = await state(page);
+  assert.equal(s.series.rows, LONG_ROWS);
+  assert.ok(Math.abs(s.series.duration_s - (LONG_ROWS - 1) * 0.01) < 1e-6, String(s.series.duration_s));
+  const rows = LONG_ROWS + 7;
+  const file = longText(rows, true);
+  assert.ok(file.length > 2 * 1024 * 1024, `${file.length} bytes: more than one slice`);
+  await page.evaluate((text) => {
+    const canvas = document.getElementById('rotlab_canvas');
+    const data = new DataTransfer();
+    data.items.add(new File([text], 'long.csv', { type: 'text/csv' }));
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+    }
+  }, file);
+  await page.waitForFunction((n) => window.rotlab.state().series?.rows === n, rows, { timeout: 60000 });
+  s = await state(page);
+  assert.ok(Math.abs(s.series.duration_s - (rows - 1) * 0.01) < 1e-6, String(s.series.duration_s));
+  await settle(page);
+  await screenshot(page, 'series-long-dropped');
+  assert.deepEqual(errors, []);
+});
+
 /// The centre of the pixels of `rgb` (±8) in `rect`, or null.
 function find(png, rgb, [x0, y0, x1, y1]) {
   let n = 0; let sx = 0; let sy = 0;

@@ -163,12 +163,36 @@ impl RotlabApp {
         Ok(())
     }
 
-    /// `rotlab.loadSeries(text, options)`: reads the recording now and opens the series lab.
+    /// `rotlab.loadSeries(text, options)`: reads the recording now and opens the series lab
+    /// (the text as one part of [`Self::load_series_begin`]).
     ///
     /// # Errors
     /// What could not be read, in words (nothing changes).
-    pub fn load_series(&mut self, text: String, options: Option<&str>) -> Result<(), String> {
-        self.labs.load_series(text, options)?;
+    pub fn load_series(&mut self, text: &str, options: Option<&str>) -> Result<(), String> {
+        self.load_series_begin(options, Some(text.len()));
+        self.load_series_part(text);
+        self.load_series_end()
+    }
+
+    /// `rotlab.loadSeries` hands a long text over in parts, so that the wasm memory never holds
+    /// it whole: this, then [`Self::load_series_part`] for each part (cut anywhere), then
+    /// [`Self::load_series_end`]. `options` is the JSON of the JS options object; `total`, the
+    /// text's length if known.
+    pub fn load_series_begin(&mut self, options: Option<&str>, total: Option<usize>) {
+        self.labs.load_series_begin(options, total);
+    }
+
+    /// The next part of the text handed over ([`Self::load_series_begin`]).
+    pub fn load_series_part(&mut self, part: &str) {
+        self.labs.load_series_part(part);
+    }
+
+    /// The end of the text handed over: the recording is read and the series lab opens.
+    ///
+    /// # Errors
+    /// What could not be read, in words (nothing changes).
+    pub fn load_series_end(&mut self) -> Result<(), String> {
+        self.labs.load_series_end()?;
         self.apply_all([Edit::Lab(Some(LabKind::Series))]);
         Ok(())
     }

@@ -116,14 +116,31 @@ impl WebHandle {
         }
     }
 
-    /// `rotlab.loadSeries(text, options)`: `options` is the JSON of the options object (empty:
-    /// none). `None` on success, else the error message (the loaded recording is unchanged).
+    /// `rotlab.loadSeries(text, options)` begins: `options` is the JSON of the options object
+    /// (empty: none). The loader then hands the text over in parts ([`Self::load_series_part`])
+    /// and ends with [`Self::load_series_end`], so that the wasm memory never holds it whole.
+    /// `total` is the text's length (UTF-16 units). `false` if the app is not running.
     #[must_use]
-    pub fn load_series(&self, text: String, options: &str) -> Option<String> {
+    pub fn load_series_begin(&self, options: &str, total: usize) -> bool {
+        self.runner.app_mut::<RotlabApp>().is_some_and(|mut app| {
+            app.load_series_begin(Some(options).filter(|o| !o.is_empty()), Some(total));
+            true
+        })
+    }
+
+    /// The next part of the text (`load_series_begin`).
+    pub fn load_series_part(&self, part: &str) {
+        if let Some(mut app) = self.runner.app_mut::<RotlabApp>() {
+            app.load_series_part(part);
+        }
+    }
+
+    /// The end of the text: `None` on success, else the error message (the loaded recording is
+    /// unchanged).
+    #[must_use]
+    pub fn load_series_end(&self) -> Option<String> {
         match self.runner.app_mut::<RotlabApp>() {
-            Some(mut app) => app
-                .load_series(text, Some(options).filter(|o| !o.is_empty()))
-                .err(),
+            Some(mut app) => app.load_series_end().err(),
             None => Some("rotlab is not running yet (wait for rotlab.ready)".to_owned()),
         }
     }

@@ -344,30 +344,40 @@ fn frame_rows(table: &mut Table, m: &Measured) {
         "",
         "",
     );
-    table.row(
-        &format!(
-            "rotlab.loadSeries of a {}-row CSV ({} MiB): read / first frames of the series lab",
-            m.browser("series_rows"),
-            m.browser("series_mib")
+    series_rows(table, m);
+}
+
+/// The 10⁶-row recording, read by `rotlab.loadSeries` and dropped as a file (`series_…` and
+/// `series_drop_…` figures).
+fn series_rows(table: &mut Table, m: &Measured) {
+    for (p, how) in [
+        (
+            "series_",
+            format!(
+                "rotlab.loadSeries of a {}-row CSV ({} MiB): read / first frames of the series lab",
+                m.browser("series_rows"),
+                m.browser("series_mib")
+            ),
         ),
-        &format!(
-            "{} ms / {} ms",
-            m.browser("series_load_ms"),
-            m.browser("series_first_frames_ms")
+        (
+            "series_drop_",
+            "the same CSV dropped as a file (fresh page): read in slices / first frames".to_owned(),
         ),
-        "",
-        "",
-    );
-    table.row(
-        "  wasm memory before → after that load",
-        &format!(
-            "{} → {} MiB",
-            m.browser("series_wasm_mib_before"),
-            m.browser("series_wasm_mib_after")
-        ),
-        "",
-        "",
-    );
+    ] {
+        let f = |key: &str| m.browser(&format!("{p}{key}"));
+        table.row(
+            &how,
+            &format!("{} ms / {} ms", f("load_ms"), f("first_frames_ms")),
+            "",
+            "",
+        );
+        table.row(
+            "  wasm memory before → after (a wasm memory only grows: the peak)",
+            &format!("{} → {} MiB", f("wasm_mib_before"), f("wasm_mib_after")),
+            "",
+            "",
+        );
+    }
 }
 
 fn target_dir() -> PathBuf {

@@ -257,12 +257,22 @@ impl Labs {
         self.series.info()
     }
 
-    /// `rotlab.loadSeries(text, options)`: reads the whole text now.
+    /// `rotlab.loadSeries(text, options)`, its text handed over in parts: the first.
+    pub fn load_series_begin(&mut self, options: Option<&str>, total: Option<usize>) {
+        self.series.stream_begin(options, total);
+    }
+
+    /// The next part of the text (cut anywhere).
+    pub fn load_series_part(&mut self, part: &str) {
+        self.series.stream_part(part);
+    }
+
+    /// The end of the text: the recording is read.
     ///
     /// # Errors
     /// What could not be read, in words (the loaded recording is unchanged).
-    pub fn load_series(&mut self, text: String, options: Option<&str>) -> Result<(), String> {
-        self.series.load_now(text, options)
+    pub fn load_series_end(&mut self) -> Result<(), String> {
+        self.series.stream_end()
     }
 
     /// `&t=`: moves the series lab's scrubber (seconds from the first row).

@@ -80,11 +80,14 @@ pub fn device_error() -> Option<String> {
     imp::device_error()
 }
 
-/// Reads a file dropped on the window and calls `done` with its bytes: at once natively, once
-/// the browser has read it on the web.
-pub fn read_dropped(
+/// Reads up to `len` bytes from byte `start` of a file dropped on the window and calls `done`
+/// with them and the file's size: at once natively, once the browser has read that slice of the
+/// file on the web (`Blob.slice`, so a long file is never read whole into the wasm memory).
+pub fn read_dropped_part(
     file: &egui::DroppedFileHandle,
-    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+    start: u64,
+    len: u64,
+    done: impl FnOnce(Result<(Vec<u8>, u64), String>) + 'static,
 ) {
-    imp::read_dropped(file, done);
+    imp::read_dropped_part(file, start, len, done);
 }

@@ -77,9 +77,20 @@ pub fn device_error() -> Option<String> {
     None
 }
 
-pub fn read_dropped(
+pub fn read_dropped_part(
     file: &egui::DroppedFileHandle,
-    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+    start: u64,
+    len: u64,
+    done: impl FnOnce(Result<(Vec<u8>, u64), String>) + 'static,
 ) {
-    done(file.bytes());
+    use std::io::{Read as _, Seek as _};
+    let part = || -> std::io::Result<(Vec<u8>, u64)> {
+        let mut f = std::fs::File::open(file.path())?;
+        let total = f.metadata()?.len();
+        f.seek(std::io::SeekFrom::Start(start))?;
+        let mut bytes = Vec::new();
+        f.take(len).read_to_end(&mut bytes)?;
+        Ok((bytes, total))
+    };
+    done(part().map_err(|e| e.to_string()));
 }

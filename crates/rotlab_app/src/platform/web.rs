@@ -126,13 +126,41 @@ extern "C" {
     fn rotlab_device_error() -> Option<String>;
 }
 
-pub fn read_dropped(
+pub fn read_dropped_part(
     file: &egui::DroppedFileHandle,
-    done: impl FnOnce(Result<Vec<u8>, String>) + 'static,
+    start: u64,
+    len: u64,
+    done: impl FnOnce(Result<(Vec<u8>, u64), String>) + 'static,
 ) {
     let file = std::sync::Arc::clone(file);
     wasm_bindgen_futures::spawn_local(async move {
-        done(file.bytes_async().await);
+        let Some(web) = file.web_file() else {
+            // Not a browser file (never on the web): read it whole, as one part.
+            done(file.bytes_async().await.map(|b| {
+                let total = b.len() as u64;
+                (b, total)
+            }));
+            return;
+        };
+        let total = web.size();
+        #[expect(clippy::cast_precision_loss, reason = "file offsets far below 2^53")]
+        let (a, b) = (start as f64, (start.saturating_add(len) as f64).min(total));
+        let part = async {
+            let blob = web.slice_with_f64_and_f64(a, b)?;
+            let buffer = wasm_bindgen_futures::JsFuture::from(blob.array_buffer()).await?;
+            Ok::<_, wasm_bindgen::JsValue>(js_sys::Uint8Array::new(&buffer).to_vec())
+        };
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "a file size is a whole number of bytes below 2^53"
+        )]
+        let total = total as u64;
+        done(
+            part.await
+                .map(|bytes| (bytes, total))
+                .map_err(|e| format!("{e:?}")),
+        );
     });
 }
 

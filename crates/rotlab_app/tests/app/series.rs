@@ -1,6 +1,8 @@
 //! The series lab: an example loaded from its button, `load_series` (the JS `loadSeries`), `&t=`
 //! scrubbing, the row errors and the cleaning reports in the panel, and a snapshot at the lock.
 
+use std::fmt::Write as _;
+
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable as _;
 
@@ -54,7 +56,7 @@ fn load_series_then_t_moves_the_scrubber_to_the_lock() {
     );
     harness
         .state_mut()
-        .load_series(AIRCRAFT.to_owned(), None)
+        .load_series(AIRCRAFT, None)
         .expect("reads");
     settle(&mut harness);
     assert_eq!(
@@ -92,7 +94,7 @@ fn load_series_options_and_errors() {
     let text = "0,0,0,0.6,0.8\n1,0,0,0,1\n";
     harness
         .state_mut()
-        .load_series(text.to_owned(), Some(r#"{"quaternion": "xyzw"}"#))
+        .load_series(text, Some(r#"{"quaternion": "xyzw"}"#))
         .expect("reads");
     settle(&mut harness);
     assert!(shows(
@@ -101,16 +103,16 @@ fn load_series_options_and_errors() {
     ));
     let app = harness.state_mut();
     assert_eq!(
-        app.load_series(text.to_owned(), Some(r#"{"quaternion": "qxyz"}"#)),
+        app.load_series(text, Some(r#"{"quaternion": "qxyz"}"#)),
         Err("loadSeries: quaternion must be 'wxyz' or 'xyzw', got \"qxyz\"".to_owned())
     );
     assert_eq!(
-        app.load_series(text.to_owned(), Some(r#"{"speed": 2}"#))
+        app.load_series(text, Some(r#"{"speed": 2}"#))
             .map_err(|e| e.starts_with("loadSeries: unknown option 'speed'")),
         Err(true)
     );
     assert_eq!(
-        app.load_series("1 2\n".to_owned(), None),
+        app.load_series("1 2\n", None),
         Err(
             "each row needs at least 3 numbers (angles, a quaternion, a matrix…); got 2".to_owned()
         )
@@ -126,10 +128,7 @@ fn load_series_options_and_errors() {
 fn row_errors_and_cleaning_reports_are_shown() {
     let mut harness = app("lab=series");
     let text = "t,qw,qx,qy,qz\n0,1,0,0,0\n0.1,1,oops,0,0\n0.2,-1,0,0,0\n0.3,1,0,0,0\n";
-    harness
-        .state_mut()
-        .load_series(text.to_owned(), None)
-        .expect("reads");
+    harness.state_mut().load_series(text, None).expect("reads");
     settle(&mut harness);
     assert!(shows(
         &harness,
@@ -156,9 +155,58 @@ fn series_snapshot_at_the_lock() {
     let mut harness = app("lab=series");
     harness
         .state_mut()
-        .load_series(AIRCRAFT.to_owned(), None)
+        .load_series(AIRCRAFT, None)
         .expect("reads");
     harness.state_mut().set_fragment("t=4.5").expect("a time");
     settle(&mut harness);
     harness.snapshot("labs_series_aircraft");
+}
+
+/// `rotlab.loadSeries` hands a long text over in parts (the loader cuts it after line ends every
+/// 4 Mi characters): cut anywhere, with or without options, it reads as the whole text does.
+#[test]
+fn a_text_handed_over_in_parts_reads_as_the_whole_text() {
+    // t (s), then a turn about x as x, y, z, w.
+    let quats = (0..500).fold(String::new(), |mut out, k| {
+        let a = f64::from(k) * 0.01;
+        let _ = writeln!(out, "{},{},0,0,{}", f64::from(k) * 0.02, a.sin(), a.cos());
+        out
+    });
+    for (text, options) in [
+        (AIRCRAFT, None),
+        (
+            quats.as_str(),
+            Some(r#"{"quaternion": "xyzw", "time": "s"}"#),
+        ),
+    ] {
+        let whole = {
+            let mut harness = app("");
+            harness
+                .state_mut()
+                .load_series(text, options)
+                .expect("reads");
+            harness.state_mut().set_fragment("t=4").expect("t");
+            settle(&mut harness);
+            harness.state().state_json()
+        };
+        // Parts of 1, 7, 100 and 4000 bytes, each cut moved to the next character boundary.
+        for size in [1, 7, 100, 4000] {
+            let mut harness = app("");
+            let app = harness.state_mut();
+            app.load_series_begin(options, None);
+            let mut at = 0;
+            while at < text.len() {
+                let mut end = (at + size).min(text.len());
+                while !text.is_char_boundary(end) {
+                    end += 1;
+                }
+                app.load_series_part(&text[at..end]);
+                at = end;
+            }
+            app.load_series_end().expect("reads in parts");
+            app.set_fragment("t=4").expect("t");
+            settle(&mut harness);
+            assert_eq!(harness.state().state_json(), whole, "parts of {size} bytes");
+        }
+    }
 }

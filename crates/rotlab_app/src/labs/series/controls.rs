@@ -303,7 +303,11 @@ impl SeriesLab {
     }
 
     fn export(&mut self, ui: &mut egui::Ui) {
-        let Some(d) = self.loaded.as_ref().and_then(|l| l.derived.as_ref()) else {
+        let Some((loaded, d)) = self
+            .loaded
+            .as_ref()
+            .and_then(|l| Some((l, l.derived.as_ref()?)))
+        else {
             return;
         };
         if ui
@@ -311,11 +315,12 @@ impl SeriesLab {
             .on_hover_text("t_s,w,x,y,z with every digit: reads back to the same series")
             .clicked()
         {
-            let text = export::to_csv(&d.cleaned);
+            let cleaned = d.cleaning.apply(&loaded.import.series);
+            let text = export::to_csv(&cleaned);
             crate::platform::save_text(&text, "rotlab-series.csv");
             self.exported = Some(format!(
                 "saved rotlab-series.csv ({} rows, {} bytes)",
-                d.cleaned.len(),
+                cleaned.len(),
                 text.len()
             ));
         }

@@ -174,34 +174,112 @@ pub struct Plot {
     range: (f64, f64),
 }
 
-/// The [`Plot`] of the curves `value(k, i)` (curve k at row i), for `curves` curves over the
-/// rows' `time` (seconds; drawn from `t0`), `end` seconds long.
-pub fn plot(
-    time: &[f64],
+/// A [`Plot`] being made, fed the rows in time order ([`Self::push`]) so that no curve is ever
+/// held whole: each curve is reduced to [`BINS`] columns as it comes (or kept point by point when
+/// there are few rows).
+#[derive(Debug)]
+pub struct PlotBuilder {
+    curves: Vec<Curve>,
+}
+
+impl PlotBuilder {
+    /// A plot of `curves` curves over `rows` rows spanning `t0..t0 + end` seconds.
+    pub fn new(curves: usize, rows: usize, t0: f64, end: f64) -> Self {
+        let curve = Curve {
+            t0,
+            span: end.max(1e-12),
+            every_point: rows <= BINS * 4,
+            out: Vec::with_capacity(rows.min(BINS * 4)),
+            bin: None,
+        };
+        Self {
+            curves: vec![curve; curves],
+        }
+    }
+
+    /// The next row: its time (seconds) and each curve's value.
+    pub fn push(&mut self, t: f64, values: &[f64]) {
+        for (curve, &v) in self.curves.iter_mut().zip(values) {
+            curve.push(t, v);
+        }
+    }
+
+    /// The plot, its y range that of every point.
+    pub fn finish(self) -> Plot {
+        let lines: Vec<Vec<(f64, f64)>> = self.curves.into_iter().map(Curve::finish).collect();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &(_, v) in lines.iter().flatten() {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        let range = if !(lo.is_finite() && hi.is_finite()) {
+            (-1.0, 1.0)
+        } else if hi - lo < 1e-9 {
+            (lo - 1.0, hi + 1.0)
+        } else {
+            (lo, hi)
+        };
+        Plot { lines, range }
+    }
+}
+
+/// One curve being reduced: in each of [`BINS`] columns, the first, minimum, maximum and last
+/// point in time order, so spikes and jumps survive and the line stays continuous.
+#[derive(Clone, Debug)]
+struct Curve {
     t0: f64,
-    end: f64,
-    curves: usize,
-    value: &dyn Fn(usize, usize) -> f64,
-) -> Plot {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    let lines = (0..curves)
-        .map(|k| {
-            let line = binned(time, t0, end.max(1e-12), &|i| value(k, i));
-            for &(_, v) in &line {
-                lo = lo.min(v);
-                hi = hi.max(v);
+    span: f64,
+    every_point: bool,
+    out: Vec<(f64, f64)>,
+    /// The open column: its index and its first, minimum, maximum and last point.
+    bin: Option<(usize, [(f64, f64); 4])>,
+}
+
+impl Curve {
+    fn push(&mut self, seconds: f64, v: f64) {
+        let p = (seconds - self.t0, v);
+        if self.every_point {
+            self.out.push(p);
+            return;
+        }
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "a bin index from a clamped fraction"
+        )]
+        let b = ((p.0 / self.span).clamp(0.0, 1.0) * (BINS as f64 - 1.0)) as usize;
+        match &mut self.bin {
+            Some((open, [_, min, max, last])) if *open == b => {
+                if v < min.1 {
+                    *min = p;
+                }
+                if v > max.1 {
+                    *max = p;
+                }
+                *last = p;
             }
-            line
-        })
-        .collect();
-    let range = if !(lo.is_finite() && hi.is_finite()) {
-        (-1.0, 1.0)
-    } else if hi - lo < 1e-9 {
-        (lo - 1.0, hi + 1.0)
-    } else {
-        (lo, hi)
-    };
-    Plot { lines, range }
+            _ => {
+                self.flush();
+                self.bin = Some((b, [p; 4]));
+            }
+        }
+    }
+
+    fn flush(&mut self) {
+        if let Some((_, [first, min, max, last])) = self.bin.take() {
+            let (a, b) = if min.0 <= max.0 {
+                (min, max)
+            } else {
+                (max, min)
+            };
+            self.out.extend([first, a, b, last]);
+        }
+    }
+
+    fn finish(mut self) -> Vec<(f64, f64)> {
+        self.flush();
+        self.out
+    }
 }
 
 /// What every chart marks on its time axis.
@@ -308,53 +386,4 @@ fn chart(
         [Pos2::new(c, area.min.y), Pos2::new(c, area.max.y)],
         Stroke::new(1.0, ink(palette::LAB_CAPTION)),
     );
-}
-
-/// The points of a curve reduced to [`BINS`] columns: in each, the first, minimum, maximum and
-/// last value in time order, so spikes and jumps survive and the line stays continuous.
-fn binned(time: &[f64], t0: f64, span: f64, value: &dyn Fn(usize) -> f64) -> Vec<(f64, f64)> {
-    let n = time.len();
-    if n <= BINS * 4 {
-        return (0..n).map(|i| (time[i] - t0, value(i))).collect();
-    }
-    let mut out = Vec::with_capacity(BINS * 4);
-    let mut bin = usize::MAX;
-    let (mut first, mut min, mut max, mut last) = ((0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 0.0));
-    let flush = |out: &mut Vec<(f64, f64)>,
-                 f: (f64, f64),
-                 lo: (f64, f64),
-                 hi: (f64, f64),
-                 l: (f64, f64)| {
-        let (a, b) = if lo.0 <= hi.0 { (lo, hi) } else { (hi, lo) };
-        out.extend([f, a, b, l]);
-    };
-    for (i, &seconds) in time.iter().enumerate() {
-        let (t, v) = (seconds - t0, value(i));
-        #[expect(
-            clippy::cast_possible_truncation,
-            clippy::cast_sign_loss,
-            reason = "a bin index from a clamped fraction"
-        )]
-        let b = ((t / span).clamp(0.0, 1.0) * (BINS as f64 - 1.0)) as usize;
-        if b != bin {
-            if bin != usize::MAX {
-                flush(&mut out, first, min, max, last);
-            }
-            bin = b;
-            first = (t, v);
-            min = (t, v);
-            max = (t, v);
-        }
-        if v < min.1 {
-            min = (t, v);
-        }
-        if v > max.1 {
-            max = (t, v);
-        }
-        last = (t, v);
-    }
-    if bin != usize::MAX {
-        flush(&mut out, first, min, max, last);
-    }
-    out
 }

@@ -336,7 +336,7 @@ pub fn lock_spans(time: &[f64], margins: &[f64], within: f64) -> Vec<(f64, f64)>
 }
 
 /// |ω| (radians per second) of every row: the mean angular velocity of the step to the next row
-/// ([`AngularVelocity::between`]); the last row repeats the one before, and a step that does not
+/// ([`crate::space::AngularVelocity::between`]); the last row repeats the one before, and a step that does not
 /// go forward in time gives 0.
 ///
 /// ```

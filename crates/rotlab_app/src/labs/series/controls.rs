@@ -66,11 +66,12 @@ impl SeriesLab {
             ui.separator();
         }
         self.source(ui);
-        if let Some(p) = self.progress() {
-            ui.add(egui::ProgressBar::new(p).show_percentage().text(format!(
-                "reading… {} rows",
-                self.loading.as_ref().map_or(0, |l| l.parser.rows())
-            )));
+        if let Some((p, rows)) = self.progress() {
+            ui.add(
+                egui::ProgressBar::new(p)
+                    .show_percentage()
+                    .text(format!("reading… {rows} rows")),
+            );
         }
         if let Some(e) = &self.error {
             ui.colored_label(ui.visuals().error_fg_color, e);

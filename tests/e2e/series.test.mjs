@@ -13,6 +13,18 @@ const AIRCRAFT = fs.readFileSync(path.resolve(here, '../../assets/series/aircraf
 const IMU = fs.readFileSync(path.resolve(here, '../../assets/series/imu-record.csv'), 'utf8');
 
 let browser;
+/// Drops a file of `text` named `name` on the canvas, as a user dragging it from their desktop.
+async function dropFile(page, text, name) {
+  await page.evaluate(([text, name]) => {
+    const canvas = document.getElementById('rotlab_canvas');
+    const data = new DataTransfer();
+    data.items.add(new File([text], name, { type: 'text/csv' }));
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+    }
+  }, [text, name]);
+}
+
 before(async () => { browser = await launch(); });
 afterEach(closeAll);
 after(async () => { await browser?.close(); });
@@ -46,14 +58,7 @@ test('loadSeries by paste, state().series, t= scrubbing', async () => {
 
 test('a file dropped on the canvas is read into the series lab', async () => {
   const { page, errors } = await open(browser);
-  await page.evaluate((text) => {
-    const canvas = document.getElementById('rotlab_canvas');
-    const data = new DataTransfer();
-    data.items.add(new File([text], 'imu-record.csv', { type: 'text/csv' }));
-    for (const type of ['dragenter', 'dragover', 'drop']) {
-      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
-    }
-  }, IMU);
+  await dropFile(page, IMU, 'imu-record.csv');
   await page.waitForFunction(() => window.rotlab.state().series !== null, null, { timeout: 10000 });
   const s = await state(page);
   assert.equal(s.lab, 'series');
@@ -91,14 +96,7 @@ test('a long text and a long dropped file are read in parts, every row once', as
   const rows = LONG_ROWS + 7;
   const file = longText(rows, true);
   assert.ok(file.length > 2 * 1024 * 1024, `${file.length} bytes: more than one slice`);
-  await page.evaluate((text) => {
-    const canvas = document.getElementById('rotlab_canvas');
-    const data = new DataTransfer();
-    data.items.add(new File([text], 'long.csv', { type: 'text/csv' }));
-    for (const type of ['dragenter', 'dragover', 'drop']) {
-      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
-    }
-  }, file);
+  await dropFile(page, file, 'long.csv');
   await page.waitForFunction((n) => window.rotlab.state().series?.rows === n, rows, { timeout: 60000 });
   s = await state(page);
   assert.ok(Math.abs(s.series.duration_s - (rows - 1) * 0.01) < 1e-6, String(s.series.duration_s));

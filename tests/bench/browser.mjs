@@ -2,6 +2,7 @@
 // browser tests) and prints `key=value` lines for the xtask to tabulate. Figures only, no asserts.
 //
 //   ROTLAB_URL  rotlab's dist/ served on loopback     HELLO_URL  the bare eframe + wgpu page
+//   HELLO_WEBGPU_URL  that page built with wgpu's WebGPU backend only (hello without `webgl`)
 //   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
 //   BENCH_ONLY=series  only the 10⁶-row series load   BENCH_ONLY=loads  only the cold loads
 //   BENCH_NETWORK=RTT,MBIT  the cold loads over an emulated network (DevTools), e.g. 100,10
@@ -12,6 +13,7 @@ import { coldPage, recordReady } from './cold.mjs';
 
 const ROTLAB_URL = process.env.ROTLAB_URL || 'http://127.0.0.1:8080/';
 const HELLO_URL = process.env.HELLO_URL;
+const HELLO_WEBGPU_URL = process.env.HELLO_WEBGPU_URL;
 const LOADS = Number(process.env.BENCH_LOADS || 10);
 const BACKEND = process.env.BENCH_BACKEND || '';
 const VIEWPORT = { width: 1280, height: 720 };
@@ -283,6 +285,7 @@ try {
     // The WebGL2 build, as a browser without WebGPU loads it.
     await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');
     if (HELLO_URL) await loads(browser, HELLO_URL, 'hello_ready');
+    if (HELLO_WEBGPU_URL) await loads(browser, HELLO_WEBGPU_URL, 'hello_webgpu_ready');
     await dragAndIdle(browser);
     await seriesLoad(browser);
   }

@@ -1,7 +1,9 @@
 //! `cargo xtask bench`: every performance figure of the issue, measured in one run, in one table.
 //!
 //! 1. Builds `dist/` (as `cargo xtask build`) and a bare eframe + wgpu page (`crates/hello`) into
-//!    `target/hello-dist/`, the same way (release wasm32, wasm-bindgen as a library).
+//!    `target/hello-dist/`, the same way (release wasm32, wasm-bindgen as a library), and the same
+//!    page with wgpu's WebGPU backend only (`hello` without `webgl`) into
+//!    `target/hello-webgpu-dist/`: the floor of rotlab's WebGPU build.
 //! 2. Sizes: each `.wasm` raw, gzip -9 and brotli (quality 11, window 22), and the transfer of
 //!    `dist/` as a server that gzips every file would send it and as `dist/`'s own `.br` copies
 //!    are sent.
@@ -81,6 +83,8 @@ struct Measured {
     rotlab_wasm: Sizes,
     webgl_wasm: Sizes,
     hello_wasm: Sizes,
+    /// `crates/hello` without `webgl`: what any eframe + wgpu WebGPU page costs.
+    hello_webgpu_wasm: Sizes,
     /// Files in `dist/`, their raw bytes, the sum of their gzip -9 sizes, and the bytes sent
     /// with the precompressed `.br` copies.
     dist: (u64, u64, u64, u64),
@@ -102,10 +106,18 @@ impl Measured {
 
 pub(crate) fn run(args: &[String]) -> Result {
     let started = Instant::now();
-    let (dist, hello) = if args.iter().any(|a| a == "--no-build") {
-        (root().join("dist"), target_dir().join("hello-dist"))
+    let (dist, hello, hello_webgpu) = if args.iter().any(|a| a == "--no-build") {
+        (
+            root().join("dist"),
+            target_dir().join(Hello::Stock.dir()),
+            target_dir().join(Hello::WebGpuOnly.dir()),
+        )
     } else {
-        (crate::build_dist()?, build_hello()?)
+        (
+            crate::build_dist()?,
+            build_hello(Hello::Stock)?,
+            build_hello(Hello::WebGpuOnly)?,
+        )
     };
     let build_s = started.elapsed().as_secs_f64();
 
@@ -113,14 +125,16 @@ pub(crate) fn run(args: &[String]) -> Result {
     let rotlab_wasm = sizes(&dist.join("pkg/rotlab_bg.wasm"), true)?;
     let webgl_wasm = sizes(&dist.join("pkg/webgl/rotlab_webgl_bg.wasm"), true)?;
     let hello_wasm = sizes(&hello.join("pkg/hello_bg.wasm"), true)?;
+    let hello_webgpu_wasm = sizes(&hello_webgpu.join("pkg/hello_bg.wasm"), true)?;
     let transfer = transfer(&dist)?;
-    let browser = browser(&dist, &hello)?;
+    let browser = browser(&dist, &hello, &hello_webgpu)?;
     let core = core()?;
     let pick_us = picking()?;
     let m = Measured {
         rotlab_wasm,
         webgl_wasm,
         hello_wasm,
+        hello_webgpu_wasm,
         dist: transfer,
         browser,
         core,
@@ -136,7 +150,8 @@ pub(crate) fn run(args: &[String]) -> Result {
         format!(
             "\nrotlab bench: headless Chromium ({} backend, software rendering) on loopback; \
              baseline = the bare eframe + wgpu page (crates/hello) for page rows, glam and \
-             nalgebra for core rows",
+             nalgebra for core rows; hello (WebGPU only) = that page with wgpu's WebGPU backend \
+             only, the floor of the WebGPU build",
             m.browser("backend")
         ),
     )?;
@@ -152,7 +167,8 @@ pub(crate) fn run(args: &[String]) -> Result {
         &mut out,
         format!(
             "summary: wasm_gzip_kb={} ready_ms={} hello_ready_ms={} frame_ms_p50={} \
-             frame_ms_p95={} idle_frames={} webgl_wasm_gzip_kb={} webgl_ready_ms={}",
+             frame_ms_p95={} idle_frames={} webgl_wasm_gzip_kb={} webgl_ready_ms={} \
+             hello_webgpu_wasm_gzip_kb={} hello_webgpu_ready_ms={}",
             m.rotlab_wasm.gzip.div_ceil(1024),
             m.browser("ready_ms"),
             m.browser("hello_ready_ms"),
@@ -161,6 +177,8 @@ pub(crate) fn run(args: &[String]) -> Result {
             m.browser("idle_frames"),
             m.webgl_wasm.gzip.div_ceil(1024),
             m.browser("webgl_ready_ms"),
+            m.hello_webgpu_wasm.gzip.div_ceil(1024),
+            m.browser("hello_webgpu_ready_ms"),
         ),
     )
 }
@@ -170,10 +188,11 @@ fn table(m: &Measured) -> Table {
     let mib = |b: u64| format!("{:.2} MiB", b as f64 / 1_048_576.0);
     let (files, raw, gz, served) = m.dist;
     let sizes = |s: &Sizes| format!("{} / {} / {}", mib(s.raw), mib(s.gzip), mib(s.brotli));
-    table.row(
+    table.row_beside_floor(
         "wasm of the WebGPU build (what a browser with WebGPU loads): raw / gzip -9 / brotli q11",
         &sizes(&m.rotlab_wasm),
         &sizes(&m.hello_wasm),
+        &sizes(&m.hello_webgpu_wasm),
         "gzip ≤ 1.20 MiB",
     );
     table.row(
@@ -241,7 +260,7 @@ fn ready_rows(table: &mut Table, m: &Measured) {
             m.browser(&format!("{key}_max_ms"))
         )
     };
-    table.row(
+    table.row_beside_floor(
         &format!(
             "ready ms: navigation → rotlab.ready, median of {LOADS} cold loads (min–max); \
              WebGPU build ({})",
@@ -249,6 +268,7 @@ fn ready_rows(table: &mut Table, m: &Measured) {
         ),
         &range("ready"),
         &range("hello_ready"),
+        &range("hello_webgpu_ready"),
         "≤ 400",
     );
     table.row(
@@ -374,9 +394,30 @@ fn target_dir() -> PathBuf {
     std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root().join("target"), PathBuf::from)
 }
 
-/// Builds `crates/hello` for the web into `target/hello-dist/` (the flow of `build_dist`).
-fn build_hello() -> Result<PathBuf> {
-    crate::cargo(&[
+/// The two builds of `crates/hello`.
+#[derive(Clone, Copy)]
+enum Hello {
+    /// As it comes: eframe's `wgpu` (WebGPU and WebGL2), the stock baseline.
+    Stock,
+    /// Without `webgl`: wgpu's WebGPU backend only, as rotlab's WebGPU build.
+    WebGpuOnly,
+}
+
+impl Hello {
+    /// The output directory under the target directory.
+    fn dir(self) -> &'static str {
+        match self {
+            Self::Stock => "hello-dist",
+            Self::WebGpuOnly => "hello-webgpu-dist",
+        }
+    }
+}
+
+/// Builds `crates/hello` for the web into `target/hello-dist/` or `target/hello-webgpu-dist/`
+/// (the flow of `build_dist`). Both write the same `hello.wasm`, so each is bindgen'd right after
+/// its own build.
+fn build_hello(variant: Hello) -> Result<PathBuf> {
+    let mut args = vec![
         "rustc",
         "--release",
         "--target",
@@ -386,12 +427,16 @@ fn build_hello() -> Result<PathBuf> {
         "--lib",
         "--crate-type",
         "cdylib",
-    ])?;
+    ];
+    if let Hello::WebGpuOnly = variant {
+        args.push("--no-default-features");
+    }
+    crate::cargo(&args)?;
     let wasm = target_dir()
         .join(WASM_TARGET)
         .join("release")
         .join("hello.wasm");
-    let out = target_dir().join("hello-dist");
+    let out = target_dir().join(variant.dir());
     if out.exists() {
         std::fs::remove_dir_all(&out)
             .map_err(|e| format!("cannot clear {}: {e}", out.display()))?;
@@ -449,8 +494,8 @@ fn transfer(dir: &Path) -> Result<(u64, u64, u64, u64)> {
     Ok(totals)
 }
 
-/// Serves both pages and runs `tests/bench/browser.mjs`; returns its `key=value` lines.
-fn browser(dist: &Path, hello: &Path) -> Result<BTreeMap<String, String>> {
+/// Serves the three pages and runs `tests/bench/browser.mjs`; returns its `key=value` lines.
+fn browser(dist: &Path, hello: &Path, hello_webgpu: &Path) -> Result<BTreeMap<String, String>> {
     let tests = root().join("tests");
     if !tests.join("node_modules/playwright-core").exists() {
         crate::run(
@@ -460,11 +505,16 @@ fn browser(dist: &Path, hello: &Path) -> Result<BTreeMap<String, String>> {
     }
     let rotlab = serve::spawn(dist, 0)?;
     let baseline = serve::spawn(hello, 0)?;
+    let floor = serve::spawn(hello_webgpu, 0)?;
     eprintln!("xtask: bench: browser ({LOADS} cold loads of each page, drag, idle)");
     let output = Command::new("node")
         .arg("tests/bench/browser.mjs")
         .env("ROTLAB_URL", format!("http://127.0.0.1:{}/", rotlab.port))
         .env("HELLO_URL", format!("http://127.0.0.1:{}/", baseline.port))
+        .env(
+            "HELLO_WEBGPU_URL",
+            format!("http://127.0.0.1:{}/", floor.port),
+        )
         .env("BENCH_LOADS", LOADS.to_string())
         .current_dir(root())
         .stderr(std::process::Stdio::inherit())
@@ -564,18 +614,31 @@ fn batch(name: &str) -> f64 {
     }
 }
 
-/// A Markdown table: measure | rotlab | baseline | goal.
+/// A Markdown table: measure | rotlab | baseline | hello (WebGPU only) | goal.
 #[derive(Default)]
 struct Table {
-    rows: Vec<[String; 4]>,
+    rows: Vec<[String; 5]>,
 }
 
 impl Table {
+    /// A row with nothing in the floor's column.
     fn row(&mut self, what: &str, ours: &str, baseline: &str, goal: &str) {
+        self.row_beside_floor(what, ours, baseline, "", goal);
+    }
+
+    fn row_beside_floor(
+        &mut self,
+        what: &str,
+        ours: &str,
+        baseline: &str,
+        floor: &str,
+        goal: &str,
+    ) {
         self.rows.push([
             what.to_owned(),
             ours.to_owned(),
             baseline.to_owned(),
+            floor.to_owned(),
             goal.to_owned(),
         ]);
     }
@@ -585,15 +648,16 @@ impl Table {
             "measure".to_owned(),
             "rotlab".to_owned(),
             "baseline".to_owned(),
+            "hello (WebGPU only)".to_owned(),
             "goal".to_owned(),
         ];
-        let mut widths = [0; 4];
+        let mut widths = [0; 5];
         for row in std::iter::once(&header).chain(&self.rows) {
             for (w, cell) in widths.iter_mut().zip(row) {
                 *w = (*w).max(cell.chars().count());
             }
         }
-        let line = |out: &mut dyn Write, row: &[String; 4]| -> std::io::Result<()> {
+        let line = |out: &mut dyn Write, row: &[String; 5]| -> std::io::Result<()> {
             let cells: Vec<String> = row
                 .iter()
                 .zip(widths)

@@ -397,11 +397,14 @@ fn test() -> Result {
         WASM_TARGET,
     ];
     cargo(&[&["clippy"][..], &web, &["--", "-D", "warnings"]].concat())?;
-    // The WebGPU-only build's configuration: the app without `webgl` compiles against other
-    // features of eframe, egui-wgpu and wgpu (only those and the app are checked again).
+    // The WebGPU-only builds' configuration: the app and hello without `webgl` compile against
+    // other features of eframe, egui-wgpu and wgpu (only those, the app and hello are checked
+    // again; hello gives egui the same features as in the first pass).
     let lean = [
         "-p",
         "rotlab_app",
+        "-p",
+        "hello",
         "--no-default-features",
         "--target",
         WASM_TARGET,

@@ -5,6 +5,7 @@
 //   HELLO_WEBGPU_URL  that page built with wgpu's WebGPU backend only (hello without `webgl`)
 //   BENCH_LOADS cold loads per page (default 10)      BENCH_BACKEND  ?backend=… (default: auto)
 //   BENCH_ONLY=series  only the 10⁶-row series load   BENCH_ONLY=loads  only the cold loads
+//   BENCH_ONLY=drag  only the drags and the idle count (to compare two builds' frame times)
 //   BENCH_NETWORK=RTT,MBIT  the cold loads over an emulated network (DevTools), e.g. 100,10
 // rotlab is loaded cold as a browser with WebGPU loads it (its WebGPU-only build on automatic) and
 // with `?backend=webgl2` (the WebGL2 build); the drag, idle and series figures are of the first.
@@ -277,6 +278,8 @@ const browser = await launch();
 try {
   if (process.env.BENCH_ONLY === 'series') {
     await seriesLoad(browser);
+  } else if (process.env.BENCH_ONLY === 'drag') {
+    await dragAndIdle(browser);
   } else if (process.env.BENCH_ONLY === 'loads') {
     await loads(browser, ROTLAB_URL, 'ready');
     await loads(browser, ROTLAB_URL, 'webgl_ready', 'webgl2');

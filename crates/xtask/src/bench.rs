@@ -1,7 +1,7 @@
 //! `cargo xtask bench`: every performance figure of the issue, measured in one run, in one table.
 //!
 //! 1. Builds `dist/` (as `cargo xtask build`) and a bare eframe + wgpu page (`crates/hello`) into
-//!    `target/hello-dist/`, the same way (release wasm32, wasm-bindgen as a library), and the same
+//!    `target/hello-dist/`, the same way (the web profile, wasm-bindgen as a library), and the same
 //!    page with wgpu's WebGPU backend only (`hello` without `webgl`) into
 //!    `target/hello-webgpu-dist/`: the floor of rotlab's WebGPU build.
 //! 2. Sizes: each `.wasm` raw, gzip -9 and brotli (quality 11, window 22), and the transfer of
@@ -419,7 +419,8 @@ impl Hello {
 fn build_hello(variant: Hello) -> Result<PathBuf> {
     let mut args = vec![
         "rustc",
-        "--release",
+        "--profile",
+        crate::WEB_PROFILE,
         "--target",
         WASM_TARGET,
         "-p",
@@ -434,7 +435,7 @@ fn build_hello(variant: Hello) -> Result<PathBuf> {
     crate::cargo(&args)?;
     let wasm = target_dir()
         .join(WASM_TARGET)
-        .join("release")
+        .join(crate::WEB_PROFILE)
         .join("hello.wasm");
     let out = target_dir().join(variant.dir());
     if out.exists() {

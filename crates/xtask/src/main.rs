@@ -1,6 +1,6 @@
 //! `cargo xtask <command>`: build the web bundle, serve it, run every check.
 //!
-//! - `build` (alias `dist`): the two wasm32 release builds (WebGPU only, and WebGL2-capable;
+//! - `build` (alias `dist`): the two wasm32 builds of the `web` profile (WebGPU only, and WebGL2-capable;
 //!   `WEB_BUILDS`), wasm-bindgen (as a library, no CLI download), and a static `dist/` that works
 //!   from any static host and from a sub-path, with `.br` and `.gz` copies beside every file of at
 //!   least 1 KiB that compresses (`compress.rs`).
@@ -164,22 +164,25 @@ fn cargo(args: &[&str]) -> Result {
     run(&cargo_program(), args)
 }
 
-/// `--profiling`: the `profiling` cargo profile (release with function names kept, so a browser
-/// profile or a size breakdown names Rust functions); else `release`.
+/// The cargo profile of the web builds: release at `opt-level = "z"` (see the workspace Cargo.toml).
+const WEB_PROFILE: &str = "web";
+
+/// `--profiling`: the `profiling` cargo profile (the web profile with function names kept, so a
+/// browser profile or a size breakdown names Rust functions); else [`WEB_PROFILE`].
 fn profile_arg(args: &[String]) -> &'static str {
     if args.iter().any(|a| a == "--profiling") {
         "profiling"
     } else {
-        "release"
+        WEB_PROFILE
     }
 }
 
-/// Builds the app for the web (release profile) and assembles `dist/`. Returns the path of `dist/`.
+/// Builds the app for the web ([`WEB_PROFILE`]) and assembles `dist/`. Returns the path of `dist/`.
 fn build_dist() -> Result<PathBuf> {
-    build_dist_with("release")
+    build_dist_with(WEB_PROFILE)
 }
 
-/// [`build_dist`] with the cargo profile `profile` (`release` or `profiling`).
+/// [`build_dist`] with the cargo profile `profile` ([`WEB_PROFILE`] or `profiling`).
 fn build_dist_with(profile: &str) -> Result<PathBuf> {
     // The build id shown in the UI ("rotlab 0.1.0 (abc1234)") names the commit.
     let build_id = git_short_hash().unwrap_or_else(|| "dev build".to_owned());

@@ -20,6 +20,10 @@ const TRAIL_POINTS: u32 = 120;
 const TIPS: [f64; 3] = [1.75, 1.55, 1.3];
 /// Columns (min/max pairs) a chart curve is reduced to.
 const BINS: usize = 400;
+/// A chart whose values span less than this fraction of their size is drawn flat, in a range of
+/// ±1 about them: a steady |ω| computed from rounded times varies by about 10⁻¹⁰ of itself, which
+/// a range fitted to the values would blow up into a band filling the chart.
+const FLAT: f64 = 1e-7;
 
 impl SeriesLab {
     pub fn scene(&mut self, ui: &mut egui::Ui, camera: &mut OrbitCamera, state: &AppState) {
@@ -214,7 +218,7 @@ impl PlotBuilder {
         }
         let range = if !(lo.is_finite() && hi.is_finite()) {
             (-1.0, 1.0)
-        } else if hi - lo < 1e-9 {
+        } else if hi - lo < FLAT * lo.abs().max(hi.abs()).max(1.0) {
             (lo - 1.0, hi + 1.0)
         } else {
             (lo, hi)
@@ -386,4 +390,59 @@ fn chart(
         [Pos2::new(c, area.min.y), Pos2::new(c, area.max.y)],
         Stroke::new(1.0, ink(palette::LAB_CAPTION)),
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{BINS, PlotBuilder};
+
+    fn plot(values: &[f64]) -> super::Plot {
+        let n = values.len();
+        let mut b = PlotBuilder::new(1, n, 10.0, (n - 1) as f64 * 0.01);
+        for (i, &v) in values.iter().enumerate() {
+            b.push(10.0 + i as f64 * 0.01, &[v]);
+        }
+        b.finish()
+    }
+
+    #[test]
+    fn a_few_rows_are_drawn_point_by_point_from_t0() {
+        let p = plot(&[1.0, 3.0, 2.0]);
+        assert_eq!(p.lines[0].len(), 3);
+        assert!((p.lines[0][1].0 - 0.01).abs() < 1e-12);
+        assert_eq!(p.range, (1.0, 3.0));
+    }
+
+    #[test]
+    fn many_rows_keep_their_spikes_and_end_points() {
+        let mut values = vec![0.0; 100_000];
+        values[54_321] = 7.0;
+        values[99_999] = -2.0;
+        let p = plot(&values);
+        let line = &p.lines[0];
+        assert!(line.len() <= BINS * 4, "{}", line.len());
+        assert!(line.iter().any(|&(_, v)| v == 7.0), "the spike survives");
+        assert_eq!(
+            line.last().map(|p| p.1),
+            Some(-2.0),
+            "the last row ends the line"
+        );
+        assert!(line.windows(2).all(|w| w[0].0 <= w[1].0), "in time order");
+        assert_eq!(p.range, (-2.0, 7.0));
+    }
+
+    #[test]
+    fn a_steady_value_with_rounding_noise_is_drawn_flat() {
+        let values: Vec<f64> = (0..5000)
+            .map(|i| 57.295_779_51 * (1.0 + f64::from(i % 3) * 3e-11))
+            .collect();
+        let p = plot(&values);
+        assert!((p.range.1 - p.range.0 - 2.0).abs() < 1e-6, "{:?}", p.range);
+        let wavy: Vec<f64> = (0..5000).map(|i| 57.0 + f64::from(i % 3) * 1e-3).collect();
+        assert_eq!(
+            plot(&wavy).range,
+            (57.0, 57.002),
+            "a real variation is fitted"
+        );
+    }
 }

@@ -19,7 +19,8 @@ const BUILDS = {
 };
 const ADAPTER_TIMEOUT_MS = 1500;
 // rotlab.loadSeries hands its text to the wasm in parts of at least this many characters (cut
-// after a line end): the first part is where the columns are detected (from its first 20 rows).
+// after a line end): small enough that the wasm memory never holds a long text whole, large
+// enough that a 10⁶-row text is a few calls. The app reads parts cut anywhere alike.
 const SERIES_PART_CHARS = 4 * 1024 * 1024;
 
 const status = document.getElementById('rotlab_status');

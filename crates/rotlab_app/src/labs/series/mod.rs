@@ -38,7 +38,8 @@ pub const EXAMPLES: [(&str, &str); 2] = [
 ];
 
 /// A recording's text, shared by the loader and the loaded series (kept to read it again with
-/// other columns). `Arc<String>`, not `Arc<str>`: a `String` handed over (from JS) is not copied.
+/// other columns). `Arc<String>`, not `Arc<str>`: a text kept while it was read (`load`) is
+/// wrapped as it is, not copied.
 type Text = Arc<String>;
 
 /// What is derived from the recording for the chosen passes and convention.
